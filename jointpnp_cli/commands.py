@@ -1,0 +1,94 @@
+"""What each `pnp` command does, behind the thin Typer layer of ``cli.py``."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from rich.console import Console
+from rich.table import Table
+
+from jointpnp_cli.config import REPO_ROOT, compose
+from jointpnp_cli.errors import InputError, Problem
+from jointpnp_cli.scene.spec import load_scene, save_scene
+
+
+def generate_scenes(
+    suite: str, n: int | None, seed: int | None, out_dir: Path | None, overrides: list[str], console: Console
+) -> list[Path]:
+    """`pnp scenes generate`: write a suite's scenes; returns the files written."""
+    from jointpnp_cli.scene.generate import SUITES, generate_suite, quickstart_scene
+
+    cfg = compose(overrides)
+    if suite not in (*SUITES, "quickstart"):
+        raise InputError.single("--suite", "suite", "one of " + ", ".join((*SUITES, "quickstart")), suite)
+    if n is not None and n < 1:
+        raise InputError.single("--n", "n", "a positive number of scenes", str(n))
+    start = time.perf_counter()
+    if suite == "quickstart":
+        scenes = [quickstart_scene(cfg)]
+        folder = out_dir or REPO_ROOT / "scenes" / "examples"
+    else:
+        scenes = generate_suite(suite, n, cfg.scenes.seed if seed is None else seed, cfg)
+        folder = out_dir or REPO_ROOT / "scenes" / suite
+    paths = []
+    for scene in scenes:
+        path = folder / f"{scene.name}.yaml"
+        save_scene(scene, path)
+        paths.append(path)
+    console.print(f"wrote {len(paths)} scenes to {folder} in {time.perf_counter() - start:.1f} s")
+    return paths
+
+
+def scene_files(paths: list[Path]) -> list[Path]:
+    """Expand folders into the scene YAML files below them (sorted)."""
+    files: list[Path] = []
+    for path in paths:
+        if path.is_dir():
+            files.extend(sorted(path.rglob("*.yaml")))
+        elif path.exists():
+            files.append(path)
+        else:
+            raise InputError.single(str(path), "path", "an existing scene file or folder", "not found")
+    return files
+
+
+def check_scenes(paths: list[Path], physics: bool, overrides: list[str], console: Console) -> None:
+    """`pnp scenes check`: every problem of every file; raises :class:`InputError` if any."""
+    from jointpnp_cli.scene.generate import check_scene_physics
+
+    cfg = compose(overrides)
+    files = scene_files(paths)
+    problems: list[Problem] = []
+    table = Table("scene", "objects", "result", title=f"{len(files)} scene files")
+    for path in files:
+        try:
+            scene = load_scene(path)
+        except InputError as exc:
+            problems.extend(exc.problems)
+            table.add_row(str(path), "-", "[red]invalid[/]")
+            continue
+        found = check_scene_physics(scene, cfg) if physics else []
+        problems.extend(Problem(str(path), "physics", "a scene that rests without overlap", f) for f in found)
+        table.add_row(str(path), str(len(scene.objects)), "[red]unstable[/]" if found else "[green]ok[/]")
+    console.print(table)
+    if problems:
+        raise InputError(problems)
+
+
+def render_scene(scene_path: Path, out_png: Path | None, clouds: bool, overrides: list[str], console: Console) -> Path:
+    """`pnp render`: build the scene, optionally sense it, and draw it to a PNG."""
+    import numpy as np
+
+    from jointpnp_cli.perception import sense
+    from jointpnp_cli.sim.world import World
+    from jointpnp_cli.viz import render_scene as draw
+
+    cfg = compose(overrides)
+    scene = load_scene(scene_path)
+    out_png = out_png or REPO_ROOT / "results" / "render" / f"{scene.name}.png"
+    with World.build(scene, cfg) as world:
+        obs = sense(world, cfg, np.random.default_rng(cfg.seed)) if clouds else None
+        path = draw(world, cfg, out_png, clouds=obs)
+    console.print(f"wrote {path}")
+    return path

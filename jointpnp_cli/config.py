@@ -1,0 +1,242 @@
+"""Configuration: dataclass schemas for every config group, registered in Hydra's ConfigStore.
+
+``compose(overrides)`` reads ``conf/config.yaml`` with Hydra's compose API, checks every value
+against these schemas and returns a typed :class:`Config`. Any problem — an unknown key, a value
+of the wrong type, a value out of range, a malformed override — becomes an :class:`InputError`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from hydra import compose as hydra_compose
+from hydra import initialize_config_dir
+from hydra.core.config_store import ConfigStore
+from hydra.errors import HydraException, MissingConfigException
+from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from jointpnp_cli.errors import InputError, Problem
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+CONF_DIR = REPO_ROOT / "conf"
+
+
+@dataclass
+class CameraConfig:
+    """Fixed depth cameras used for sensing (the `cameras: default` of a scene)."""
+
+    width: int = 320
+    height: int = 240
+    fov_deg: float = 55.0
+    near: float = 0.05
+    far: float = 4.0
+    depth_noise_std: float = 0.0  # m, Gaussian noise on metric depth
+    per_table: int = 3  # default cameras around each table
+    distance: float = 0.9  # m, horizontal distance of a default camera from its table's centre
+    height_above: float = 0.75  # m, camera height above the table top
+    renderer: str = "tiny"  # tiny | opengl (EGL, headless)
+
+
+@dataclass
+class RenderConfig:
+    """Pictures for people (`pnp render`)."""
+
+    width: int = 960
+    height: int = 720
+    fov_deg: float = 50.0
+    eye: list[float] = field(default_factory=lambda: [1.9, -1.35, 1.55])
+    target: list[float] = field(default_factory=lambda: [0.5, 0.0, 0.1])
+    point_size: float = 1.5
+
+
+@dataclass
+class PhysicsConfig:
+    """PyBullet settings; defaults are the measured friction-grasp setting V4 of grasp-physics.md."""
+
+    time_step: float = 1.0 / 240.0
+    solver_iterations: int = 150
+    gravity: float = -9.81
+    object_friction: float = 1.5
+    hand_friction: float = 1.5
+    spinning_friction: float = 0.005
+    contact_stiffness: float = 3.0e4
+    contact_damping: float = 100.0
+    table_friction: float = 0.5
+    settle_s: float = 1.0  # simulated seconds to let a new scene come to rest
+    rest_speed: float = 0.01  # m/s: below this an object counts as at rest
+
+
+@dataclass
+class SimConfig:
+    camera: CameraConfig = field(default_factory=CameraConfig)
+    render: RenderConfig = field(default_factory=RenderConfig)
+    physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+
+
+@dataclass
+class PerceptionConfig:
+    voxel_dim: int = 32  # voxels per side of the grasp grid
+    voxel_fill: int = 26  # the object's largest dimension spans this many voxels
+    downsample: float = 0.003  # m, voxel size for cloud down-sampling (0: off)
+    min_points: int = 30  # fewer points than this on the pick object is a sensing failure
+
+
+@dataclass
+class RobotConfig:
+    home: list[float] = field(default_factory=lambda: [0.0, 0.35, 0.0, -1.4, 0.0, 1.1, 0.0])
+    stow_offset: list[float] = field(default_factory=lambda: [0.0, 0.0, -5.0])  # moved here while sensing
+
+
+@dataclass
+class UnreachableTargetSuite:
+    n_scenes: int = 30
+    clutter_levels: list[int] = field(default_factory=lambda: [4, 5, 7])
+    pick_radius: list[float] = field(default_factory=lambda: [0.45, 0.65])
+    clutter_band: list[float] = field(default_factory=lambda: [0.65, 1.05])
+    clutter_gap: list[float] = field(default_factory=lambda: [0.08, 0.20])
+
+
+@dataclass
+class ClutterPackSuite:
+    n_scenes: int = 16
+    pick_neighbours: list[int] = field(default_factory=lambda: [3, 5])
+    neighbour_gap: list[float] = field(default_factory=lambda: [0.03, 0.08])
+    cluster_size: list[int] = field(default_factory=lambda: [3, 6])
+    cluster_gap: list[float] = field(default_factory=lambda: [0.02, 0.05])
+
+
+@dataclass
+class SequenceSuite:
+    n_scenes: int = 1
+    n_objects: int = 4
+
+
+@dataclass
+class ScenesConfig:
+    seed: int = 2024
+    unreachable_target: UnreachableTargetSuite = field(default_factory=UnreachableTargetSuite)
+    clutter_pack: ClutterPackSuite = field(default_factory=ClutterPackSuite)
+    inline: SequenceSuite = field(default_factory=lambda: SequenceSuite(n_scenes=1, n_objects=4))
+    stack: SequenceSuite = field(default_factory=lambda: SequenceSuite(n_scenes=1, n_objects=5))
+
+
+@dataclass
+class Config:
+    seed: int = 0
+    device: str = "auto"  # auto | cpu | cuda | cuda:N
+    sim: SimConfig = field(default_factory=SimConfig)
+    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
+    robot: RobotConfig = field(default_factory=RobotConfig)
+    scenes: ScenesConfig = field(default_factory=ScenesConfig)
+
+
+def register() -> None:
+    """Register the schemas so that the YAML files in ``conf/`` are checked against them."""
+    cs = ConfigStore.instance()
+    cs.store(name="base_config", node=Config)
+    cs.store(group="sim", name="base_sim", node=SimConfig)
+    cs.store(group="perception", name="base_perception", node=PerceptionConfig)
+    cs.store(group="robot", name="base_robot", node=RobotConfig)
+    cs.store(group="scenes", name="base_scenes", node=ScenesConfig)
+
+
+def compose(overrides: list[str] | None = None) -> Config:
+    """Resolve ``conf/config.yaml`` with Hydra ``overrides``; raise :class:`InputError` on any problem."""
+    return to_config(compose_dict(overrides))
+
+
+def compose_dict(overrides: list[str] | None = None) -> DictConfig:
+    """The resolved (and schema-checked) Hydra config as an OmegaConf node."""
+    register()
+    overrides = list(overrides or [])
+    try:
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None, job_name="pnp"):
+            return hydra_compose(config_name="config", overrides=overrides)
+    except (HydraException, OmegaConfBaseException, ValueError) as exc:
+        raise InputError([_problem_from(exc, overrides)]) from None
+
+
+def to_config(node: DictConfig) -> Config:
+    try:
+        cfg = OmegaConf.to_object(node)
+    except OmegaConfBaseException as exc:
+        raise InputError([_problem_from(exc, [])]) from None
+    assert isinstance(cfg, Config)
+    problems = check(cfg)
+    if problems:
+        raise InputError(problems)
+    return cfg
+
+
+def to_yaml(cfg: Config) -> str:
+    return OmegaConf.to_yaml(OmegaConf.structured(cfg))
+
+
+def _problem_from(exc: Exception, overrides: list[str]) -> Problem:
+    """One readable problem from a Hydra/OmegaConf exception (the root cause names the field)."""
+    cause = exc.__cause__ or exc
+    key = getattr(cause, "full_key", None) or getattr(exc, "full_key", None)
+    lines = [ln.strip() for ln in str(cause).splitlines() if ln.strip() and not ln.startswith(("\t", "See "))]
+    lines = [ln for ln in lines if not ln.startswith(("full_key:", "object_type=", "reference_type=", "Config search path"))]
+    detail = "; ".join(lines[:3]) or type(cause).__name__
+    if isinstance(exc, MissingConfigException):
+        detail = " ".join(str(exc).split("Config search path")[0].split())
+    source = "override " + " ".join(overrides) if overrides else str(CONF_DIR / "config.yaml")
+    expected = "an existing key with a value of its type" if key else "key=value overrides of existing keys"
+    return Problem(source, str(key) if key else "overrides", expected, detail)
+
+
+# ----------------------------------------------------------------------------- value checks
+
+_POSITIVE = {
+    "sim.camera.width": lambda c: c.sim.camera.width,
+    "sim.camera.height": lambda c: c.sim.camera.height,
+    "sim.camera.per_table": lambda c: c.sim.camera.per_table,
+    "sim.render.width": lambda c: c.sim.render.width,
+    "sim.render.height": lambda c: c.sim.render.height,
+    "sim.physics.time_step": lambda c: c.sim.physics.time_step,
+    "sim.physics.solver_iterations": lambda c: c.sim.physics.solver_iterations,
+    "perception.voxel_dim": lambda c: c.perception.voxel_dim,
+    "perception.voxel_fill": lambda c: c.perception.voxel_fill,
+}
+
+
+def check(cfg: Config) -> list[Problem]:
+    """Range checks that the type schema cannot express; returns every problem found."""
+    src = "config"
+    problems = [
+        Problem(src, key, "a positive number", str(get(cfg))) for key, get in _POSITIVE.items() if get(cfg) <= 0
+    ]
+    cam = cfg.sim.camera
+    if not 1.0 < cam.fov_deg < 179.0:
+        problems.append(Problem(src, "sim.camera.fov_deg", "a field of view in (1, 179) degrees", str(cam.fov_deg)))
+    if not 0.0 < cam.near < cam.far:
+        problems.append(Problem(src, "sim.camera.near", "0 < near < far", f"{cam.near}, {cam.far}"))
+    if cam.depth_noise_std < 0:
+        problems.append(Problem(src, "sim.camera.depth_noise_std", "≥ 0", str(cam.depth_noise_std)))
+    if cam.renderer not in ("tiny", "opengl"):
+        problems.append(Problem(src, "sim.camera.renderer", "one of tiny, opengl", cam.renderer))
+    if cfg.perception.voxel_fill > cfg.perception.voxel_dim:
+        problems.append(Problem(src, "perception.voxel_fill", "≤ perception.voxel_dim", str(cfg.perception.voxel_fill)))
+    if len(cfg.robot.home) != 7 or not all(math.isfinite(v) for v in cfg.robot.home):
+        problems.append(Problem(src, "robot.home", "7 finite joint angles (rad)", str(cfg.robot.home)))
+    if not _valid_device(cfg.device):
+        problems.append(Problem(src, "device", "auto, cpu, cuda or cuda:N", cfg.device))
+    return problems
+
+
+def _valid_device(name: str) -> bool:
+    return name in ("auto", "cpu", "cuda") or (name.startswith("cuda:") and name[5:].isdigit())
+
+
+def torch_device(cfg: Config) -> Any:
+    """The torch device the config asks for (``auto``: CUDA when present, else CPU)."""
+    import torch
+
+    if cfg.device == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    return torch.device(cfg.device)

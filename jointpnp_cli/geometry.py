@@ -1,0 +1,119 @@
+"""SE(3) helpers in numpy and torch, one convention for the whole project.
+
+Quaternions are ``(x, y, z, w)`` (PyBullet's order). Euler angles are fixed-axis XYZ:
+``R = Rz(yaw) @ Ry(pitch) @ Rx(roll)``. Homogeneous transforms are ``(..., 4, 4)``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from scipy.spatial.transform import Rotation
+
+ArrayLike = np.ndarray | list[float] | tuple[float, ...]
+
+
+def quat_from_euler(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """Quaternion (x, y, z, w) of R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    return Rotation.from_euler("xyz", [roll, pitch, yaw]).as_quat()
+
+
+def euler_from_quat(quat: ArrayLike) -> np.ndarray:
+    """(roll, pitch, yaw) of a quaternion (x, y, z, w); inverse of :func:`quat_from_euler`."""
+    return Rotation.from_quat(np.asarray(quat, dtype=float)).as_euler("xyz")
+
+
+def quat_to_matrix(quat: ArrayLike) -> np.ndarray:
+    """3×3 rotation matrix of a quaternion (x, y, z, w)."""
+    return Rotation.from_quat(np.asarray(quat, dtype=float)).as_matrix()
+
+
+def matrix_to_quat(rot: np.ndarray) -> np.ndarray:
+    """Quaternion (x, y, z, w) of a 3×3 rotation matrix."""
+    return Rotation.from_matrix(np.asarray(rot, dtype=float)).as_quat()
+
+
+def yaw_quat(yaw: float) -> np.ndarray:
+    """Quaternion of a rotation by ``yaw`` about world z."""
+    return quat_from_euler(0.0, 0.0, yaw)
+
+
+def make_transform(position: ArrayLike, quat: ArrayLike = (0.0, 0.0, 0.0, 1.0)) -> np.ndarray:
+    """4×4 homogeneous transform from a position and a quaternion (x, y, z, w)."""
+    T = np.eye(4)
+    T[:3, :3] = quat_to_matrix(quat)
+    T[:3, 3] = np.asarray(position, dtype=float)
+    return T
+
+
+def invert_transform(T: np.ndarray) -> np.ndarray:
+    """Inverse of a rigid transform (…, 4, 4) without a general matrix inverse."""
+    out = np.zeros_like(T)
+    rot_t = np.swapaxes(T[..., :3, :3], -1, -2)
+    out[..., :3, :3] = rot_t
+    out[..., :3, 3] = -(rot_t @ T[..., :3, 3:4])[..., 0]
+    out[..., 3, 3] = 1.0
+    return out
+
+
+def transform_points(T: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Apply a 4×4 transform to points of shape (N, 3)."""
+    return points @ T[:3, :3].T + T[:3, 3]
+
+
+def tilt_angle(quat: ArrayLike) -> float:
+    """Angle (rad) between a body's z axis and world z: 0 for upright."""
+    z_axis = quat_to_matrix(quat)[:, 2]
+    return float(np.arccos(np.clip(z_axis[2], -1.0, 1.0)))
+
+
+@dataclass(frozen=True)
+class Pose:
+    """A rigid pose: ``position`` (3,) in m and ``quat`` (4,) as (x, y, z, w)."""
+
+    position: np.ndarray
+    quat: np.ndarray
+
+    @staticmethod
+    def identity() -> Pose:
+        return Pose(np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]))
+
+    @staticmethod
+    def from_matrix(T: np.ndarray) -> Pose:
+        return Pose(np.asarray(T[:3, 3], dtype=float).copy(), matrix_to_quat(T[:3, :3]))
+
+    def matrix(self) -> np.ndarray:
+        return make_transform(self.position, self.quat)
+
+    def inverse(self) -> Pose:
+        return Pose.from_matrix(invert_transform(self.matrix()))
+
+    def __matmul__(self, other: Pose) -> Pose:
+        return Pose.from_matrix(self.matrix() @ other.matrix())
+
+
+# ----------------------------------------------------------------------------- torch
+
+
+def euler_to_matrix_t(rpy: torch.Tensor) -> torch.Tensor:
+    """Rotation matrices (…, 3, 3) of fixed-axis XYZ angles (…, 3); differentiable."""
+    r, p, y = rpy.unbind(-1)
+    cr, sr, cp, sp, cy, sy = r.cos(), r.sin(), p.cos(), p.sin(), y.cos(), y.sin()
+    row0 = torch.stack([cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr], -1)
+    row1 = torch.stack([sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr], -1)
+    row2 = torch.stack([-sp, cp * sr, cp * cr], -1)
+    return torch.stack([row0, row1, row2], -2)
+
+
+def rotation_angle_t(rot_a: torch.Tensor, rot_b: torch.Tensor) -> torch.Tensor:
+    """Geodesic angle (…,) in rad between rotation matrices (…, 3, 3)."""
+    rel = rot_a.transpose(-1, -2) @ rot_b
+    cos = (rel.diagonal(dim1=-2, dim2=-1).sum(-1) - 1.0) / 2.0
+    return torch.arccos(cos.clamp(-1.0 + 1e-12, 1.0 - 1e-12))
+
+
+def transform_points_t(T: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
+    """Apply transforms (…, 4, 4) to points (…, N, 3)."""
+    return points @ T[..., :3, :3].transpose(-1, -2) + T[..., None, :3, 3]

@@ -1,0 +1,209 @@
+"""A simulated world: one scene in its own PyBullet client (never the global one).
+
+``World.build(scene, cfg)`` creates the floor, the tables (boxes whose tops are at ``top_z``), the
+objects (resting on their tables at the requested ``xy``/``yaw``) and the robot, then lets physics
+settle. States can be saved and restored; the robot can be moved out of view for sensing.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any
+
+import numpy as np
+import pybullet
+from pybullet_utils.bullet_client import BulletClient
+
+from jointpnp_cli.config import Config, PhysicsConfig
+from jointpnp_cli.geometry import Pose, yaw_quat
+from jointpnp_cli.scene.objects import resolve_model, spawn_object
+from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec
+
+FLOOR_Z = -0.75  # m: the floor under the tables; an object below the table tops has fallen
+TABLE_RGBA = (0.72, 0.58, 0.42, 1.0)
+DROP_GAP = 0.001  # m: objects are spawned this far above their table, then settle
+
+
+class World:
+    """One PyBullet world built from a :class:`SceneSpec`. Use as a context manager or call :meth:`close`."""
+
+    def __init__(self, scene: SceneSpec, cfg: Config, client: BulletClient):
+        self.scene = scene
+        self.cfg = cfg
+        self.client = client
+        self.table_ids: dict[str, int] = {}
+        self.body_ids: dict[str, int] = {}  # object name → body id
+        self.robot_id: int | None = None
+        self.arm_joints: list[int] = []
+        self._robot_base = Pose.identity()
+
+    # ------------------------------------------------------------------ construction
+
+    @classmethod
+    def build(cls, scene: SceneSpec, cfg: Config, robot: bool = True, settle: bool = True) -> World:
+        """Build ``scene``; with ``settle``, step physics until everything is at rest."""
+        world = cls(scene, cfg, BulletClient(connection_mode=pybullet.DIRECT))
+        world._setup_physics(cfg.sim.physics)
+        world._add_floor()
+        for table in scene.tables:
+            world.table_ids[table.name] = world._add_table(table)
+        for obj in scene.objects:
+            world.add_object(obj)
+        if robot:
+            world._add_robot()
+        if settle:
+            world.settle()
+        return world
+
+    def _setup_physics(self, phys: PhysicsConfig) -> None:
+        c = self.client
+        c.setGravity(0.0, 0.0, phys.gravity)
+        c.setPhysicsEngineParameter(
+            fixedTimeStep=phys.time_step, numSolverIterations=phys.solver_iterations, enableConeFriction=1
+        )
+
+    def _add_floor(self) -> None:
+        c = self.client
+        shape = c.createCollisionShape(pybullet.GEOM_PLANE)
+        self.floor_id = c.createMultiBody(0, shape, basePosition=[0, 0, FLOOR_Z])
+
+    def _add_table(self, table: TableSpec) -> int:
+        c = self.client
+        height = table.top_z - FLOOR_Z
+        half = [table.size[0] / 2, table.size[1] / 2, height / 2]
+        col = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half)
+        vis = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=half, rgbaColor=TABLE_RGBA)
+        pos = [table.center[0], table.center[1], table.top_z - height / 2]
+        body = c.createMultiBody(0, col, vis, basePosition=pos)
+        c.changeDynamics(body, -1, lateralFriction=self.cfg.sim.physics.table_friction)
+        return body
+
+    def add_object(self, obj: ObjectSpec, pose: Pose | None = None) -> int:
+        """Add ``obj``; by default resting on its table at ``obj.xy`` with heading ``obj.yaw``."""
+        model = resolve_model(obj.model, obj.scale, obj.mass, self.scene.base_dir)
+        if pose is None:
+            table = self.scene.table(obj.on)
+            pose = Pose(np.array([obj.xy[0], obj.xy[1], table.top_z + 1.0]), yaw_quat(obj.yaw))
+            body = spawn_object(self.client, model, pose.position, pose.quat, self.cfg.sim.physics)
+            self._lower_onto(body, table.top_z)
+        else:
+            body = spawn_object(self.client, model, pose.position, pose.quat, self.cfg.sim.physics)
+        self.body_ids[obj.name] = body
+        return body
+
+    def _lower_onto(self, body: int, top_z: float) -> None:
+        lo, _ = self.client.getAABB(body)
+        pos, quat = self.client.getBasePositionAndOrientation(body)
+        new = [pos[0], pos[1], pos[2] - (lo[2] - top_z) + DROP_GAP]
+        self.client.resetBasePositionAndOrientation(body, new, quat)
+
+    def _add_robot(self) -> None:
+        from jointpnp_cli.robot import ARM_JOINTS, ARM_URDF
+
+        c = self.client
+        flags = pybullet.URDF_USE_INERTIA_FROM_FILE
+        self.robot_id = c.loadURDF(str(ARM_URDF), [0, 0, 0], useFixedBase=True, flags=flags)
+        names = {c.getJointInfo(self.robot_id, j)[1].decode(): j for j in range(c.getNumJoints(self.robot_id))}
+        self.arm_joints = [names[n] for n in ARM_JOINTS]
+        self.joint_index = names
+        self.set_arm(self.cfg.robot.home)
+
+    # ------------------------------------------------------------------ state
+
+    def set_arm(self, q: Any) -> None:
+        """Teleport the arm to joint angles ``q`` (7,) rad (no physics)."""
+        assert self.robot_id is not None, "world built without a robot"
+        for j, v in zip(self.arm_joints, q, strict=True):
+            self.client.resetJointState(self.robot_id, j, float(v))
+
+    def arm_q(self) -> np.ndarray:
+        assert self.robot_id is not None, "world built without a robot"
+        return np.array([self.client.getJointState(self.robot_id, j)[0] for j in self.arm_joints])
+
+    def object_pose(self, name: str) -> Pose:
+        pos, quat = self.client.getBasePositionAndOrientation(self.body_ids[name])
+        return Pose(np.array(pos), np.array(quat))
+
+    def object_poses(self) -> dict[str, Pose]:
+        return {name: self.object_pose(name) for name in self.body_ids}
+
+    def object_speed(self, name: str) -> float:
+        lin, _ = self.client.getBaseVelocity(self.body_ids[name])
+        return float(np.linalg.norm(lin))
+
+    def save_state(self) -> int:
+        return int(self.client.saveState())
+
+    def restore_state(self, state_id: int) -> None:
+        self.client.restoreState(stateId=state_id)
+
+    def step(self, n: int = 1) -> None:
+        for _ in range(n):
+            self.client.stepSimulation()
+
+    def settle(self, seconds: float | None = None) -> float:
+        """Step up to ``seconds`` (default ``physics.settle_s``) and stop early once everything rests.
+
+        Returns the largest object speed (m/s) at the end.
+        """
+        phys = self.cfg.sim.physics
+        steps = round((phys.settle_s if seconds is None else seconds) / phys.time_step)
+        speed = 0.0
+        for i in range(steps):
+            self.client.stepSimulation()
+            if i % 24 == 23:
+                speed = max((self.object_speed(n) for n in self.body_ids), default=0.0)
+                if speed < phys.rest_speed and i > steps // 4:
+                    break
+        return speed
+
+    @contextmanager
+    def robot_stowed(self) -> Iterator[None]:
+        """Move the robot far out of every camera's view, and back afterwards."""
+        if self.robot_id is None:
+            yield
+            return
+        c = self.client
+        pos, quat = c.getBasePositionAndOrientation(self.robot_id)
+        c.resetBasePositionAndOrientation(self.robot_id, np.add(pos, self.cfg.robot.stow_offset), quat)
+        try:
+            yield
+        finally:
+            c.resetBasePositionAndOrientation(self.robot_id, pos, quat)
+
+    # ------------------------------------------------------------------ checks
+
+    def interpenetrations(self, tolerance: float = 1e-3) -> list[tuple[str, str, float]]:
+        """Pairs of bodies (objects, tables, robot) that overlap deeper than ``tolerance`` m."""
+        self.client.performCollisionDetection()
+        named = self._named_bodies()
+        ids = list(named)
+        found = []
+        for i, a in enumerate(ids):
+            for b in ids[i + 1 :]:
+                pts = self.client.getClosestPoints(a, b, distance=0.0)
+                depth = -min((p[8] for p in pts), default=0.0)
+                if depth > tolerance:
+                    found.append((named[a], named[b], depth))
+        return found
+
+    def _named_bodies(self) -> dict[int, str]:
+        named = {body: name for name, body in self.body_ids.items()}
+        named.update({body: f"table:{name}" for name, body in self.table_ids.items()})
+        if self.robot_id is not None:
+            named[self.robot_id] = "robot"
+        return named
+
+    # ------------------------------------------------------------------ lifetime
+
+    def close(self) -> None:
+        if self.client is not None:
+            self.client.disconnect()
+            self.client = None  # type: ignore[assignment]
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
