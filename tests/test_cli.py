@@ -1,0 +1,68 @@
+"""The `pnp` CLI: help, config show, clear exit-2 errors without tracebacks."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from jointpnp_cli.cli import app
+
+runner = CliRunner()
+QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"
+
+
+def test_help_lists_commands() -> None:
+    result = runner.invoke(app, ["--help"])
+    assert result.exit_code == 0
+    for command in ("render", "scenes", "config"):
+        assert command in result.output
+
+
+def test_config_show_applies_overrides() -> None:
+    result = runner.invoke(app, ["config", "show", "sim.camera.width=640"])
+    assert result.exit_code == 0, result.output
+    assert yaml.safe_load(result.output)["sim"]["camera"]["width"] == 640
+
+
+def test_bad_override_exits_2_naming_the_field() -> None:
+    result = runner.invoke(app, ["config", "show", "sim.camera.width=wide"])
+    assert result.exit_code == 2
+    assert "sim.camera.width" in result.output and "Traceback" not in result.output
+
+
+def _broken_scene(tmp_path: Path, field: str, value: object) -> Path:
+    data = yaml.safe_load(QUICKSTART.read_text())
+    if field == "model":
+        data["objects"][0]["model"] = value
+    elif field == "name":
+        del data["name"]
+    elif field == "xy":
+        data["objects"][0]["xy"] = value
+    path = tmp_path / f"broken_{field}.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "expect"),
+    [("model", "ycb/no_such_thing", "objects[0].model"), ("name", None, "name"), ("xy", [0.1, "x"], "objects[0].xy")],
+)
+def test_scenes_check_bad_scene_exits_2(tmp_path: Path, field: str, value: object, expect: str) -> None:
+    path = _broken_scene(tmp_path, field, value)
+    result = runner.invoke(app, ["scenes", "check", str(path), "--no-physics"])
+    assert result.exit_code == 2, result.output
+    assert path.name in result.output and expect in result.output
+    assert "Traceback" not in result.output
+
+
+def test_render_missing_scene_exits_2(tmp_path: Path) -> None:
+    result = runner.invoke(app, ["render", str(tmp_path / "nope.yaml")])
+    assert result.exit_code == 2 and "nope.yaml" in result.output
+
+
+def test_scenes_generate_rejects_unknown_suite(tmp_path: Path) -> None:
+    result = runner.invoke(app, ["scenes", "generate", "--suite", "bogus", "--out", str(tmp_path)])
+    assert result.exit_code == 2 and "--suite" in result.output

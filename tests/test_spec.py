@@ -1,0 +1,115 @@
+"""Scene YAML validation: every problem reported with file, field and expectation; round trip."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+from jointpnp_cli.errors import InputError
+from jointpnp_cli.scene.spec import load_scene, parse_scene, save_scene
+
+GOOD: dict[str, Any] = {
+    "name": "t",
+    "suite": "custom",
+    "seed": 3,
+    "tables": [
+        {"name": "pick_table", "center": [0.55, -0.45], "size": [0.6, 0.5], "top_z": 0.0},
+        {"name": "place_table", "center": [0.7, 0.45], "size": [0.8, 0.6]},
+    ],
+    "objects": [
+        {"name": "pick", "model": "ycb/sugar_box", "on": "pick_table", "xy": [0.5, -0.4], "yaw": 0.3, "role": "pick"},
+        {"name": "c1", "model": "ycb/soup_can", "on": "place_table", "xy": [0.9, 0.6]},
+    ],
+    "task": {"cost": "target", "alpha": 1.0, "target": {"xy": [1.1, 0.75], "yaw": 0.0}, "region": "place_table"},
+    "cameras": "default",
+}
+
+
+def _with(path: str, value: Any) -> dict[str, Any]:
+    """GOOD with one field replaced (``path`` like ``objects.0.xy``); value None deletes the field."""
+    data = copy.deepcopy(GOOD)
+    *parents, last = path.split(".")
+    node: Any = data
+    for key in parents:
+        node = node[int(key)] if key.isdigit() else node[key]
+    if value is None:
+        del node[int(last) if last.isdigit() else last]
+    else:
+        node[int(last) if last.isdigit() else last] = value
+    return data
+
+
+def test_good_scene_parses() -> None:
+    scene = parse_scene(GOOD, "good.yaml")
+    assert scene.pick.name == "pick" and scene.table("place_table").size == (0.8, 0.6)
+    assert scene.cameras is None and scene.task.target is not None
+
+
+@pytest.mark.parametrize(
+    ("path", "value", "field"),
+    [
+        ("name", None, "name"),
+        ("objects.0.model", "ycb/unicorn", "objects[0].model"),
+        ("objects.0.xy", [0.5], "objects[0].xy"),
+        ("objects.0.xy", [3.0, 3.0], "objects[0].xy"),
+        ("objects.0.on", "kitchen", "objects[0].on"),
+        ("objects.0.role", "thief", "objects[0].role"),
+        ("objects.1.yaw", "north", "objects[1].yaw"),
+        ("objects.1.colour", "red", "objects[1].colour"),
+        ("tables.1.size", [0.8, -1.0], "tables[1].size"),
+        ("tables", [], "tables"),
+        ("task.cost", "teleport", "task.cost"),
+        ("task.target", None, "task.target"),
+        ("task.region", "nowhere", "task.region"),
+        ("task.alpha", 0, "task.alpha"),
+        ("cameras", [{"eye": [1, 2], "target": [0, 0, 0]}], "cameras[0].eye"),
+        ("cameras", "many", "cameras"),
+    ],
+)
+def test_each_problem_names_its_field(path: str, value: Any, field: str) -> None:
+    with pytest.raises(InputError) as info:
+        parse_scene(_with(path, value), "bad.yaml")
+    fields = [p.field for p in info.value.problems]
+    assert field in fields, fields
+    assert all(p.source == "bad.yaml" for p in info.value.problems)
+
+
+def test_all_problems_reported_at_once() -> None:
+    data = _with("objects.0.xy", "here")
+    data["objects"][1]["model"] = "nope/nope"
+    data["task"]["cost"] = "x"
+    with pytest.raises(InputError) as info:
+        parse_scene(data, "bad.yaml")
+    assert {"objects[0].xy", "task.cost"} <= {p.field for p in info.value.problems}
+
+
+def test_duplicate_names_and_second_pick_need_sequence() -> None:
+    data = _with("objects.1.name", "pick")
+    with pytest.raises(InputError, match=r"objects\[1\]\.name"):
+        parse_scene(data, "dup.yaml")
+    data = _with("objects.1.role", "pick")
+    with pytest.raises(InputError, match="task.sequence"):
+        parse_scene(data, "two.yaml")
+    data["task"]["sequence"] = ["c1", "pick"]
+    assert [o.name for o in parse_scene(data, "seq.yaml").pick_objects] == ["c1", "pick"]
+
+
+def test_malformed_yaml_and_missing_file(tmp_path: Path) -> None:
+    bad = tmp_path / "broken.yaml"
+    bad.write_text("name: [unclosed\n")
+    with pytest.raises(InputError, match="broken.yaml"):
+        load_scene(bad)
+    with pytest.raises(InputError, match="no such file"):
+        load_scene(tmp_path / "absent.yaml")
+
+
+def test_save_load_round_trip(tmp_path: Path) -> None:
+    scene = parse_scene(GOOD, "good.yaml")
+    save_scene(scene, tmp_path / "s.yaml")
+    again = load_scene(tmp_path / "s.yaml")
+    assert again.objects == scene.objects and again.tables == scene.tables and again.task == scene.task
+    assert yaml.safe_load((tmp_path / "s.yaml").read_text())["objects"][0]["model"] == "ycb/sugar_box"
