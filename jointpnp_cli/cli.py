@@ -8,8 +8,6 @@ and exits with code 2 — never a traceback.
 from __future__ import annotations
 
 import functools
-import os
-import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Any, TypeVar
@@ -55,18 +53,8 @@ def handles_input_errors(fn: F) -> F:
 
 
 def quiet_pybullet() -> None:
-    """Import pybullet with its build banner (printed by the C module on stdout) silenced."""
-    if "pybullet" in sys.modules:
-        return
-    sys.stdout.flush()
-    saved = os.dup(1)
-    try:
-        with open(os.devnull, "w") as devnull:
-            os.dup2(devnull.fileno(), 1)
-            import pybullet  # noqa: F401
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
+    """Import pybullet with its C-level banner silenced (see :mod:`jointpnp_cli.sim.bullet`)."""
+    import jointpnp_cli.sim.bullet  # noqa: F401
 
 
 # ----------------------------------------------------------------------------- config
@@ -116,11 +104,14 @@ def scenes_check(
 # ----------------------------------------------------------------------------- pictures
 
 
+OutPng = Annotated[Path | None, typer.Option("--out", help="PNG to write (default: results/render/<name>.png)")]
+
+
 @app.command("render")
 @handles_input_errors
 def render(
     scene: Annotated[Path, typer.Argument(help="Scene YAML file")],
-    out_png: Annotated[Path | None, typer.Option("--out", help="PNG to write (default: results/render/<scene>.png)")] = None,
+    out_png: OutPng = None,
     clouds: Annotated[bool, typer.Option(help="Draw the sensed point clouds over the render")] = False,
     overrides: Overrides = None,
 ) -> None:

@@ -38,6 +38,7 @@ class CameraConfig:
     per_table: int = 3  # default cameras around each table
     distance: float = 0.9  # m, horizontal distance of a default camera from its table's centre
     height_above: float = 0.75  # m, camera height above the table top
+    arc_deg: float = 120.0  # default cameras of a table: azimuth arc, centred on the side away from the robot
     renderer: str = "tiny"  # tiny | opengl (EGL, headless)
 
 
@@ -83,6 +84,22 @@ class PerceptionConfig:
     voxel_fill: int = 26  # the object's largest dimension spans this many voxels
     downsample: float = 0.003  # m, voxel size for cloud down-sampling (0: off)
     min_points: int = 30  # fewer points than this on the pick object is a sensing failure
+    frame_yaw: str = "min_area"  # object-frame yaw: min_area (footprint rectangle, |yaw| ≤ π/4) | world (0)
+    outlier_std_ratio: float = 0.0  # > 0: open3d statistical outlier removal with this std ratio (0: off)
+
+
+@dataclass
+class SDFConfig:
+    """Discrete truncated SDF of the sensed scene, one grid per object in its own frame (``sdf.py``)."""
+
+    resolution: float = 0.004  # m, voxel edge
+    truncation: float = 0.15  # m, |sdf| is clipped here
+    method: str = "brushfire"  # brushfire (torch, exact Euclidean inside the band) | edt (scipy, exact)
+    padding: float = 0.15  # m of free margin around an object's occupied box (< truncation caps the band)
+    fill_unseen: bool = True  # extrude the visible surface straight down to the supporting table
+    close_voxels: int = 1  # morphological closing of the occupancy, radius in voxels (0: off)
+    clip_at_table: bool = True  # the grid stops 2 voxels under the table top (the table plane covers below)
+    device: str = "auto"  # auto | cpu | cuda | cuda:N
 
 
 @dataclass
@@ -130,6 +147,7 @@ class Config:
     device: str = "auto"  # auto | cpu | cuda | cuda:N
     sim: SimConfig = field(default_factory=SimConfig)
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
+    sdf: SDFConfig = field(default_factory=SDFConfig)
     robot: RobotConfig = field(default_factory=RobotConfig)
     scenes: ScenesConfig = field(default_factory=ScenesConfig)
 
@@ -140,6 +158,7 @@ def register() -> None:
     cs.store(name="base_config", node=Config)
     cs.store(group="sim", name="base_sim", node=SimConfig)
     cs.store(group="perception", name="base_perception", node=PerceptionConfig)
+    cs.store(group="sdf", name="base_sdf", node=SDFConfig)
     cs.store(group="robot", name="base_robot", node=RobotConfig)
     cs.store(group="scenes", name="base_scenes", node=ScenesConfig)
 
@@ -181,7 +200,8 @@ def _problem_from(exc: Exception, overrides: list[str]) -> Problem:
     cause = exc.__cause__ or exc
     key = getattr(cause, "full_key", None) or getattr(exc, "full_key", None)
     lines = [ln.strip() for ln in str(cause).splitlines() if ln.strip() and not ln.startswith(("\t", "See "))]
-    lines = [ln for ln in lines if not ln.startswith(("full_key:", "object_type=", "reference_type=", "Config search path"))]
+    noise = ("full_key:", "object_type=", "reference_type=", "Config search path")
+    lines = [ln for ln in lines if not ln.startswith(noise)]
     detail = "; ".join(lines[:3]) or type(cause).__name__
     if isinstance(exc, MissingConfigException):
         detail = " ".join(str(exc).split("Config search path")[0].split())
@@ -202,6 +222,8 @@ _POSITIVE = {
     "sim.physics.solver_iterations": lambda c: c.sim.physics.solver_iterations,
     "perception.voxel_dim": lambda c: c.perception.voxel_dim,
     "perception.voxel_fill": lambda c: c.perception.voxel_fill,
+    "sdf.resolution": lambda c: c.sdf.resolution,
+    "sdf.truncation": lambda c: c.sdf.truncation,
 }
 
 
@@ -224,9 +246,25 @@ def check(cfg: Config) -> list[Problem]:
         problems.append(Problem(src, "perception.voxel_fill", "≤ perception.voxel_dim", str(cfg.perception.voxel_fill)))
     if len(cfg.robot.home) != 7 or not all(math.isfinite(v) for v in cfg.robot.home):
         problems.append(Problem(src, "robot.home", "7 finite joint angles (rad)", str(cfg.robot.home)))
+    problems += _check_sdf(cfg.sdf)
     if not _valid_device(cfg.device):
         problems.append(Problem(src, "device", "auto, cpu, cuda or cuda:N", cfg.device))
     return problems
+
+
+def _check_sdf(sdf: SDFConfig) -> list[Problem]:
+    src, out = "config", []
+    if sdf.method not in ("brushfire", "edt"):
+        out.append(Problem(src, "sdf.method", "one of brushfire, edt", sdf.method))
+    if sdf.resolution > 0 and sdf.truncation < 2 * sdf.resolution:
+        out.append(Problem(src, "sdf.truncation", "≥ 2 × sdf.resolution", f"{sdf.truncation}"))
+    if sdf.padding < 0:
+        out.append(Problem(src, "sdf.padding", "≥ 0 (m)", str(sdf.padding)))
+    if sdf.close_voxels < 0:
+        out.append(Problem(src, "sdf.close_voxels", "≥ 0 (voxels)", str(sdf.close_voxels)))
+    if not _valid_device(sdf.device):
+        out.append(Problem(src, "sdf.device", "auto, cpu, cuda or cuda:N", sdf.device))
+    return out
 
 
 def _valid_device(name: str) -> bool:

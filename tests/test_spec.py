@@ -92,7 +92,7 @@ def test_duplicate_names_and_second_pick_need_sequence() -> None:
     with pytest.raises(InputError, match=r"objects\[1\]\.name"):
         parse_scene(data, "dup.yaml")
     data = _with("objects.1.role", "pick")
-    with pytest.raises(InputError, match="task.sequence"):
+    with pytest.raises(InputError, match=r"task\.sequence"):
         parse_scene(data, "two.yaml")
     data["task"]["sequence"] = ["c1", "pick"]
     assert [o.name for o in parse_scene(data, "seq.yaml").pick_objects] == ["c1", "pick"]
@@ -101,7 +101,7 @@ def test_duplicate_names_and_second_pick_need_sequence() -> None:
 def test_malformed_yaml_and_missing_file(tmp_path: Path) -> None:
     bad = tmp_path / "broken.yaml"
     bad.write_text("name: [unclosed\n")
-    with pytest.raises(InputError, match="broken.yaml"):
+    with pytest.raises(InputError, match=r"broken\.yaml"):
         load_scene(bad)
     with pytest.raises(InputError, match="no such file"):
         load_scene(tmp_path / "absent.yaml")

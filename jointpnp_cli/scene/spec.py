@@ -7,14 +7,14 @@ problem found (file, dotted field, what was expected). Fields beyond the schema 
 
 from __future__ import annotations
 
-import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from jointpnp_cli.errors import InputError, Problem
+from jointpnp_cli.errors import InputError
+from jointpnp_cli.scene.fields import FieldReader
 
 COSTS = ("target", "pack", "stack", "inline")
 ROLES = ("pick", "clutter")
@@ -151,7 +151,7 @@ def save_scene(scene: SceneSpec, path: str | Path) -> None:
 
 def parse_scene(data: Any, src: str = "<scene>", path: Path | None = None) -> SceneSpec:
     """Validate a parsed YAML mapping; raise :class:`InputError` with every problem found."""
-    v = _Validator(src)
+    v = FieldReader(src)
     if not isinstance(data, dict):
         raise InputError.single(src, "(top level)", "a mapping with name, tables, objects, task", type(data).__name__)
     name = v.string(data, "name", "name")
@@ -181,95 +181,7 @@ def parse_scene(data: Any, src: str = "<scene>", path: Path | None = None) -> Sc
 _TOP_KEYS = {"name", "suite", "seed", "tables", "objects", "task", "cameras", "level"}
 
 
-class _Validator:
-    """Collects problems while reading fields from parsed YAML."""
-
-    def __init__(self, src: str):
-        self.src = src
-        self.problems: list[Problem] = []
-
-    def fail(self, fld: str, expected: str, got: Any = "") -> None:
-        self.problems.append(Problem(self.src, fld, expected, _short(got)))
-
-    def string(self, d: dict, key: str, fld: str, default: str | None = None) -> str | None:
-        if key not in d:
-            if default is None:
-                self.fail(fld, "a string (required field is missing)")
-            return default
-        if not isinstance(d[key], str) or not d[key]:
-            self.fail(fld, "a non-empty string", d[key])
-            return default
-        return d[key]
-
-    def number(self, d: dict, key: str, fld: str, default: float | None = None, positive: bool = False) -> float:
-        if key not in d:
-            if default is None:
-                self.fail(fld, "a number (required field is missing)")
-                return math.nan
-            return default
-        val = d[key]
-        if isinstance(val, bool) or not isinstance(val, int | float) or not math.isfinite(val):
-            self.fail(fld, "a finite number", val)
-            return math.nan
-        if positive and val <= 0:
-            self.fail(fld, "a positive number", val)
-        return float(val)
-
-    def integer(self, d: dict, key: str, fld: str, default: int | None) -> Any:
-        if key not in d or d[key] is None:
-            return default
-        if isinstance(d[key], bool) or not isinstance(d[key], int):
-            self.fail(fld, "an integer", d[key])
-            return default
-        return d[key]
-
-    def vector(self, d: dict, key: str, fld: str, n: int, default: tuple | None = None) -> tuple:
-        if key not in d:
-            if default is None:
-                self.fail(fld, f"a list of {n} numbers (required field is missing)")
-                return (math.nan,) * n
-            return default
-        val = d[key]
-        ok = isinstance(val, list | tuple) and len(val) == n
-        ok = ok and all(not isinstance(x, bool) and isinstance(x, int | float) and math.isfinite(x) for x in val)
-        if not ok:
-            self.fail(fld, f"a list of {n} finite numbers", val)
-            return (math.nan,) * n
-        return tuple(float(x) for x in val)
-
-    def items(self, d: dict, key: str, parse: Any) -> list:
-        val = d.get(key)
-        if not isinstance(val, list) or not val:
-            self.fail(key, "a non-empty list", "missing" if val is None else val)
-            return []
-        out = []
-        for i, item in enumerate(val):
-            fld = f"{key}[{i}]"
-            if not isinstance(item, dict):
-                self.fail(fld, "a mapping", item)
-                continue
-            out.append(parse(self, item, fld))
-        return out
-
-    def sub(self, d: dict, key: str, parse: Any) -> Any:
-        val = d.get(key)
-        if not isinstance(val, dict):
-            self.fail(key, "a mapping", "missing" if val is None else val)
-            return None
-        return parse(self, val, key)
-
-    def unknown(self, d: dict, allowed: set[str], fld: str) -> None:
-        for key in d:
-            if key not in allowed:
-                self.fail(f"{fld}.{key}", "one of the fields " + ", ".join(sorted(allowed)), "an unknown field")
-
-
-def _short(val: Any) -> str:
-    text = "" if val == "" else repr(val)
-    return text if len(text) <= 60 else text[:57] + "..."
-
-
-def _parse_table(v: _Validator, d: dict, fld: str) -> TableSpec:
+def _parse_table(v: FieldReader, d: dict, fld: str) -> TableSpec:
     v.unknown(d, {"name", "center", "size", "top_z"}, fld)
     size = v.vector(d, "size", f"{fld}.size", 2)
     if any(s <= 0 for s in size):
@@ -282,7 +194,7 @@ def _parse_table(v: _Validator, d: dict, fld: str) -> TableSpec:
     )
 
 
-def _parse_object(v: _Validator, d: dict, fld: str) -> ObjectSpec:
+def _parse_object(v: FieldReader, d: dict, fld: str) -> ObjectSpec:
     v.unknown(d, {"name", "model", "on", "xy", "yaw", "role", "scale", "mass"}, fld)
     role = v.string(d, "role", f"{fld}.role", default="clutter")
     if role not in ROLES:
@@ -300,7 +212,7 @@ def _parse_object(v: _Validator, d: dict, fld: str) -> ObjectSpec:
     )
 
 
-def _parse_task(v: _Validator, d: dict, fld: str) -> TaskSpec:
+def _parse_task(v: FieldReader, d: dict, fld: str) -> TaskSpec:
     known = {"cost", "alpha", "target", "region", "bounds", "sequence"}
     cost = v.string(d, "cost", f"{fld}.cost") or ""
     if cost and cost not in COSTS:
@@ -328,12 +240,12 @@ def _parse_task(v: _Validator, d: dict, fld: str) -> TaskSpec:
     )
 
 
-def _parse_target(v: _Validator, d: dict, fld: str) -> TargetSpec:
+def _parse_target(v: FieldReader, d: dict, fld: str) -> TargetSpec:
     v.unknown(d, {"xy", "yaw"}, fld)
     return TargetSpec(xy=v.vector(d, "xy", f"{fld}.xy", 2), yaw=v.number(d, "yaw", f"{fld}.yaw", default=0.0))
 
 
-def _parse_cameras(v: _Validator, val: Any) -> tuple[CameraSpec, ...] | None:
+def _parse_cameras(v: FieldReader, val: Any) -> tuple[CameraSpec, ...] | None:
     if val == "default":
         return None
     if not isinstance(val, list) or not val:
@@ -360,14 +272,14 @@ def _parse_cameras(v: _Validator, val: Any) -> tuple[CameraSpec, ...] | None:
     return tuple(cams)
 
 
-def _pixels(v: _Validator, d: dict, key: str, fld: str, default: int) -> int:
+def _pixels(v: FieldReader, d: dict, key: str, fld: str, default: int) -> int:
     val = v.integer(d, key, fld, default)
     if val is not None and val <= 0:
         v.fail(fld, "a positive number of pixels", val)
     return int(val)
 
 
-def _check_references(v: _Validator, scene: SceneSpec) -> None:
+def _check_references(v: FieldReader, scene: SceneSpec) -> None:
     """Cross-field checks: unique names, known tables and models, objects on their tables."""
     from jointpnp_cli.scene.objects import check_model
 
@@ -386,7 +298,7 @@ def _check_references(v: _Validator, scene: SceneSpec) -> None:
     _check_task(v, scene, tables)
 
 
-def _check_task(v: _Validator, scene: SceneSpec, tables: dict[str, TableSpec]) -> None:
+def _check_task(v: FieldReader, scene: SceneSpec, tables: dict[str, TableSpec]) -> None:
     task = scene.task
     if task.region and task.region not in tables:
         v.fail("task.region", "the name of a table: " + ", ".join(tables), task.region)
@@ -401,7 +313,7 @@ def _check_task(v: _Validator, scene: SceneSpec, tables: dict[str, TableSpec]) -
         v.fail("task.sequence", "the order of the pick objects (several objects have role: pick)", "missing")
 
 
-def _unique(v: _Validator, names: list[str], fld: str) -> None:
+def _unique(v: FieldReader, names: list[str], fld: str) -> None:
     seen: set[str] = set()
     for i, name in enumerate(names):
         if name in seen:

@@ -12,13 +12,12 @@ from contextlib import contextmanager
 from typing import Any
 
 import numpy as np
-import pybullet
-from pybullet_utils.bullet_client import BulletClient
 
 from jointpnp_cli.config import Config, PhysicsConfig
-from jointpnp_cli.geometry import Pose, yaw_quat
+from jointpnp_cli.geometry import Pose
 from jointpnp_cli.scene.objects import resolve_model, spawn_object
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec
+from jointpnp_cli.sim.bullet import BulletClient, connect, pybullet
 
 FLOOR_Z = -0.75  # m: the floor under the tables; an object below the table tops has fallen
 TABLE_RGBA = (0.72, 0.58, 0.42, 1.0)
@@ -32,6 +31,7 @@ class World:
         self.scene = scene
         self.cfg = cfg
         self.client = client
+        self._closed = False
         self.table_ids: dict[str, int] = {}
         self.body_ids: dict[str, int] = {}  # object name → body id
         self.robot_id: int | None = None
@@ -43,7 +43,7 @@ class World:
     @classmethod
     def build(cls, scene: SceneSpec, cfg: Config, robot: bool = True, settle: bool = True) -> World:
         """Build ``scene``; with ``settle``, step physics until everything is at rest."""
-        world = cls(scene, cfg, BulletClient(connection_mode=pybullet.DIRECT))
+        world = cls(scene, cfg, connect())
         world._setup_physics(cfg.sim.physics)
         world._add_floor()
         for table in scene.tables:
@@ -80,23 +80,14 @@ class World:
         return body
 
     def add_object(self, obj: ObjectSpec, pose: Pose | None = None) -> int:
-        """Add ``obj``; by default resting on its table at ``obj.xy`` with heading ``obj.yaw``."""
+        """Add ``obj``; by default standing upright on its table at ``obj.xy`` with heading ``obj.yaw``."""
         model = resolve_model(obj.model, obj.scale, obj.mass, self.scene.base_dir)
         if pose is None:
-            table = self.scene.table(obj.on)
-            pose = Pose(np.array([obj.xy[0], obj.xy[1], table.top_z + 1.0]), yaw_quat(obj.yaw))
-            body = spawn_object(self.client, model, pose.position, pose.quat, self.cfg.sim.physics)
-            self._lower_onto(body, table.top_z)
-        else:
-            body = spawn_object(self.client, model, pose.position, pose.quat, self.cfg.sim.physics)
+            position, quat = model.rest_pose(obj.xy, obj.yaw, self.scene.table(obj.on).top_z + DROP_GAP)
+            pose = Pose(position, quat)
+        body = spawn_object(self.client, model, pose.position, pose.quat, self.cfg.sim.physics)
         self.body_ids[obj.name] = body
         return body
-
-    def _lower_onto(self, body: int, top_z: float) -> None:
-        lo, _ = self.client.getAABB(body)
-        pos, quat = self.client.getBasePositionAndOrientation(body)
-        new = [pos[0], pos[1], pos[2] - (lo[2] - top_z) + DROP_GAP]
-        self.client.resetBasePositionAndOrientation(body, new, quat)
 
     def _add_robot(self) -> None:
         from jointpnp_cli.robot import ARM_JOINTS, ARM_URDF
@@ -198,9 +189,9 @@ class World:
     # ------------------------------------------------------------------ lifetime
 
     def close(self) -> None:
-        if self.client is not None:
+        if not self._closed:
             self.client.disconnect()
-            self.client = None  # type: ignore[assignment]
+            self._closed = True
 
     def __enter__(self) -> World:
         return self
