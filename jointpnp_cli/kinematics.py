@@ -95,9 +95,7 @@ class ArmKinematics:
         chain = pk.build_serial_chain_from_urdf(Path(urdf_path).read_bytes(), PALM_LINK, BASE_LINK)
         self.chain = chain.to(dtype=dtype, device=device)
         if tuple(self.chain.get_joint_parameter_names()) != ARM_JOINTS:
-            raise ValueError(
-                f"{urdf_path}: chain joints {self.chain.get_joint_parameter_names()} != {ARM_JOINTS}"
-            )
+            raise ValueError(f"{urdf_path}: chain joints {self.chain.get_joint_parameter_names()} != {ARM_JOINTS}")
         self.device, self.dtype = torch.device(device), dtype
         self.lower = torch.tensor(ARM_LOWER, dtype=dtype, device=self.device)
         self.upper = torch.tensor(ARM_UPPER, dtype=dtype, device=self.device)
@@ -196,9 +194,7 @@ class ArmKinematics:
             generator = torch.Generator().manual_seed(0)
         seeds = self.random_q(n_targets * n_seeds, generator, margin=0.05).reshape(n_targets, n_seeds, N_ARM)
         if q_seed is not None:
-            seeds[:, 0] = self.clamp(
-                q_seed.to(device=self.device, dtype=self.dtype).reshape(n_targets, N_ARM)
-            )
+            seeds[:, 0] = self.clamp(q_seed.to(device=self.device, dtype=self.dtype).reshape(n_targets, N_ARM))
         return seeds
 
     def _errors(self, q: Tensor, goal: Tensor) -> tuple[Tensor, Tensor, Tensor]:
@@ -253,9 +249,7 @@ class ArmKinematics:
             score = torch.where(ok, dist, score)
         best = torch.where(ok, score, score + 1e9).argmin(-1)
         rows = torch.arange(n_targets, device=q.device)
-        return IKResult(
-            q=q[rows, best], pos_err=err[rows, best, 0], rot_err=err[rows, best, 1], success=ok[rows, best]
-        )
+        return IKResult(q=q[rows, best], pos_err=err[rows, best, 0], rot_err=err[rows, best, 1], success=ok[rows, best])
 
 
 @dataclass(frozen=True)

@@ -182,9 +182,7 @@ def background_bodies(world: Any) -> list[int]:
     return [b for b in (c.getBodyUniqueId(i) for i in range(c.getNumBodies())) if b not in known]
 
 
-def segment(
-    frames: list[DepthFrame], body_ids: dict[str, int], per: PerceptionConfig
-) -> dict[str, PointCloud]:
+def segment(frames: list[DepthFrame], body_ids: dict[str, int], per: PerceptionConfig) -> dict[str, PointCloud]:
     """Per-object clouds (world, m) from segmented frames: merged over frames, filtered, down-sampled."""
     names = list(body_ids)
     ids = np.array([body_ids[n] for n in names])

@@ -243,9 +243,7 @@ def _arm_joint(i: int) -> str:
     z_parent = 0.0 if i == 1 else ARM_JOINT_Z[i - 2]
     limit = (ARM_LOWER[i - 1], ARM_UPPER[i - 1], ARM_TORQUE_LIMITS[i - 1], ARM_VELOCITY_LIMITS[i - 1])
     dz = ARM_JOINT_Z[i - 1] - z_parent
-    return joint(
-        ARM_JOINTS[i - 1], ARM_LINKS[i - 1], ARM_LINKS[i], (0, 0, dz), axis=ARM_JOINT_AXES[i - 1], limit=limit
-    )
+    return joint(ARM_JOINTS[i - 1], ARM_LINKS[i - 1], ARM_LINKS[i], (0, 0, dz), axis=ARM_JOINT_AXES[i - 1], limit=limit)
 
 
 def _frame_link(name: str) -> str:
@@ -295,13 +293,9 @@ def _swivel_finger(k: int) -> list[str]:
     """Swivel (preshape joint ``k``) of finger ``k`` in {0, 1}, then its proximal and distal."""
     size = (0.03, 0.03, 0.012)
     shape: Shape = (box(size), (0.005, 0, 0.006), "hand_dark")
-    swivel = link(
-        SWIVEL_LINKS[k], SWIVEL_MASS, (0.005, 0, 0.006), box_inertia(SWIVEL_MASS, size), [shape], False
-    )
+    swivel = link(SWIVEL_LINKS[k], SWIVEL_MASS, (0.005, 0, 0.006), box_inertia(SWIVEL_MASS, size), [shape], False)
     limit = _finger_limit("preshape", PRESHAPE_RANGE)
-    preshape = joint(
-        PRESHAPE_JOINTS[k], SHELL_LINK, SWIVEL_LINKS[k], SWIVEL_XYZ[k], (0, 0, 0), SWIVEL_AXES[k], limit
-    )
+    preshape = joint(PRESHAPE_JOINTS[k], SHELL_LINK, SWIVEL_LINKS[k], SWIVEL_XYZ[k], (0, 0, 0), SWIVEL_AXES[k], limit)
     return [swivel, preshape, *_finger(k, SWIVEL_LINKS[k], PROXIMAL_IN_SWIVEL)]
 
 

@@ -108,9 +108,7 @@ def _image_figure(rgb: np.ndarray, title: str) -> tuple[Figure, Axes]:
     return fig, ax
 
 
-def _draw_points(
-    ax: Axes, frame: DepthFrame, points: np.ndarray, colour: str, size: float, label: str
-) -> None:
+def _draw_points(ax: Axes, frame: DepthFrame, points: np.ndarray, colour: str, size: float, label: str) -> None:
     """Scatter the world points (N, 3) that the render's camera sees (depth-tested against the render)."""
     uv, vis = visible_pixels(frame, points)
     ax.scatter(uv[vis, 0], uv[vis, 1], s=size, c=colour, marker=".", linewidths=0, alpha=0.8, label=label)

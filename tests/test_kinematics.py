@@ -107,9 +107,7 @@ def test_jacobian_matches_pybullet(kin: ArmKinematics, sim: tuple[BulletClient, 
     for b in range(q.shape[0]):
         _set_arm(c, body, q[b].numpy())
         full = [*q[b].tolist(), *([0.0] * (n_dof - 7))]
-        lin, ang = c.calculateJacobian(
-            body, links[robot.PALM_LINK], [0, 0, 0], full, [0.0] * n_dof, [0.0] * n_dof
-        )
+        lin, ang = c.calculateJacobian(body, links[robot.PALM_LINK], [0, 0, 0], full, [0.0] * n_dof, [0.0] * n_dof)
         assert np.asarray(lin)[:, :7] == pytest.approx(jac[b, :3], abs=1e-6)
         assert np.asarray(ang)[:, :7] == pytest.approx(jac[b, 3:], abs=1e-6)
 
@@ -131,9 +129,7 @@ def test_ik_round_trip(kin: ArmKinematics) -> None:
     assert bool((res.q >= kin.lower).all() and (res.q <= kin.upper).all())
     err = pose_error(target, kin.fk(res.q))
     ok = res.success
-    assert bool(
-        (err[ok, :3].norm(dim=-1) <= 1e-3).all() and (err[ok, 3:].norm(dim=-1) <= math.radians(1)).all()
-    )
+    assert bool((err[ok, :3].norm(dim=-1) <= 1e-3).all() and (err[ok, 3:].norm(dim=-1) <= math.radians(1)).all())
     assert res.pos_err == pytest.approx(err[:, :3].norm(dim=-1), abs=1e-12)
 
 

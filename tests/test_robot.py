@@ -46,15 +46,11 @@ def test_committed_urdfs_equal_generated() -> None:
 
 def test_arm_constants() -> None:
     assert len(robot.ARM_JOINTS) == 7 and robot.ARM_JOINTS[0] == "iiwa_joint_1"
-    assert (
-        robot.ARM_UPPER[3] == pytest.approx(math.radians(120)) and robot.ARM_LOWER[6] == -robot.ARM_UPPER[6]
-    )
+    assert robot.ARM_UPPER[3] == pytest.approx(math.radians(120)) and robot.ARM_LOWER[6] == -robot.ARM_UPPER[6]
     assert robot.ARM_VELOCITY_LIMITS[0] == pytest.approx(math.radians(98))
     z = (*robot.ARM_JOINT_Z, robot.FLANGE_Z)
     assert (z[1], z[3] - z[1], z[5] - z[3], z[7] - z[5]) == pytest.approx((0.34, 0.40, 0.40, 0.126))
-    assert all(
-        lo <= h <= hi for lo, h, hi in zip(robot.ARM_LOWER, robot.HOME_Q, robot.ARM_UPPER, strict=True)
-    )
+    assert all(lo <= h <= hi for lo, h, hi in zip(robot.ARM_LOWER, robot.HOME_Q, robot.ARM_UPPER, strict=True))
 
 
 def test_hand_constants() -> None:
@@ -79,9 +75,7 @@ def test_arm_loads_with_names_limits_and_masses(client: BulletClient) -> None:
     assert masses == pytest.approx(robot.ARM_LINK_MASSES)
     hand_mass = sum(client.getDynamicsInfo(body, links[n])[0] for n in robot.HAND_LINKS)
     assert hand_mass == pytest.approx(0.9, abs=0.01)
-    assert client.getDynamicsInfo(body, links["shell"])[2] == pytest.approx(
-        robot.box_inertia(0.6, robot.SHELL_SIZE)
-    )
+    assert client.getDynamicsInfo(body, links["shell"])[2] == pytest.approx(robot.box_inertia(0.6, robot.SHELL_SIZE))
 
 
 @pytest.mark.sim
