@@ -9,6 +9,7 @@ import yaml
 from typer.testing import CliRunner
 
 from jointpnp_cli.cli import app
+from jointpnp_cli.scene.spec import dump_yaml, read_yaml
 
 runner = CliRunner()
 QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"
@@ -34,7 +35,7 @@ def test_bad_override_exits_2_naming_the_field() -> None:
 
 
 def _broken_scene(tmp_path: Path, field: str, value: object) -> Path:
-    data = yaml.safe_load(QUICKSTART.read_text())
+    data = read_yaml(QUICKSTART.read_text())
     if field == "model":
         data["objects"][0]["model"] = value
     elif field == "name":
@@ -42,7 +43,7 @@ def _broken_scene(tmp_path: Path, field: str, value: object) -> Path:
     elif field == "xy":
         data["objects"][0]["xy"] = value
     path = tmp_path / f"broken_{field}.yaml"
-    path.write_text(yaml.safe_dump(data))
+    path.write_text(dump_yaml(data))
     return path
 
 

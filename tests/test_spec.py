@@ -113,3 +113,17 @@ def test_save_load_round_trip(tmp_path: Path) -> None:
     again = load_scene(tmp_path / "s.yaml")
     assert again.objects == scene.objects and again.tables == scene.tables and again.task == scene.task
     assert yaml.safe_load((tmp_path / "s.yaml").read_text())["objects"][0]["model"] == "ycb/sugar_box"
+
+
+def test_on_is_a_key_not_a_boolean(tmp_path: Path) -> None:
+    """YAML 1.1 reads a bare `on:` as the boolean True; scene files use YAML 1.2 booleans."""
+    text = (
+        "name: s\ntables: [{name: t, center: [0.5, 0.0], size: [0.5, 0.5]}]\n"
+        "objects: [{name: p, model: ycb/sugar_box, on: t, xy: [0.5, 0.0], role: pick, yaw: 0.1}]\n"
+        "task: {cost: pack, region: t}\n"
+    )
+    (tmp_path / "on.yaml").write_text(text)
+    scene = load_scene(tmp_path / "on.yaml")
+    assert scene.pick.on == "t"
+    save_scene(scene, tmp_path / "again.yaml")
+    assert "\n  on: t\n" in (tmp_path / "again.yaml").read_text()

@@ -11,13 +11,13 @@ import functools
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import pybullet
 import trimesh
 
 from jointpnp_cli.config import PhysicsConfig
 from jointpnp_cli.geometry import make_transform
 from jointpnp_cli.scene import external
 from jointpnp_cli.scene.library import Part
+from jointpnp_cli.sim.bullet import pybullet
 
 if TYPE_CHECKING:
     from jointpnp_cli.scene.objects import ObjectModel

@@ -9,21 +9,16 @@ models. Meshes are read with trimesh.
 from __future__ import annotations
 
 import functools
-import os
-import sys
-from collections.abc import Iterator
-from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pybullet
 import pybullet_data
 import trimesh
-from pybullet_utils.bullet_client import BulletClient
 
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.scene.library import Part
+from jointpnp_cli.sim.bullet import connect, pybullet, quiet_c_output
 
 PYBULLET_DATA = Path(pybullet_data.getDataPath())
 MESH_SUFFIXES = (".obj", ".stl")
@@ -79,36 +74,13 @@ def load_mesh(path: str) -> trimesh.Trimesh:
     return mesh
 
 
-@contextmanager
-def _quiet() -> Iterator[None]:
-    """Silence what PyBullet's C code prints to stdout/stderr (connection banners, parser warnings)."""
-    try:
-        sys.stdout.flush()
-        sys.stderr.flush()
-        saved = (os.dup(1), os.dup(2))
-    except (OSError, ValueError):  # no real file descriptors: leave them alone
-        yield
-        return
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    try:
-        os.dup2(devnull, 1)
-        os.dup2(devnull, 2)
-        yield
-    finally:
-        os.dup2(saved[0], 1)
-        os.dup2(saved[1], 2)
-        for fd in (*saved, devnull):
-            os.close(fd)
-
-
 @functools.lru_cache(maxsize=256)
 def read_urdf(path: str) -> UrdfShapes:
     """Read a single-link URDF with PyBullet; raise :class:`ModelFileError` if it cannot be an object."""
-    with _quiet():
-        client = BulletClient(connection_mode=pybullet.DIRECT)
+    client = connect()
     try:
         try:
-            with _quiet():
+            with quiet_c_output():
                 body = client.loadURDF(path)
         except pybullet.error:
             raise ModelFileError("a URDF that PyBullet can load (loadURDF failed)") from None

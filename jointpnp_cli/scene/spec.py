@@ -7,6 +7,7 @@ problem found (file, dotted field, what was expected). Fields beyond the schema 
 
 from __future__ import annotations
 
+import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -125,6 +126,40 @@ class SceneSpec:
         return scene_to_dict(self)
 
 
+# ----------------------------------------------------------------------------- YAML 1.2 booleans
+
+
+class _Loader(yaml.SafeLoader):
+    """A safe loader with YAML 1.2 booleans: only true/false, so ``on: pick_table`` keeps the key ``on``."""
+
+
+class _Dumper(yaml.SafeDumper):
+    """A safe dumper that writes ``on`` (and yes/no/off) unquoted, as :class:`_Loader` reads them."""
+
+
+def _yaml12_bools(cls: type) -> None:
+    cls.yaml_implicit_resolvers = {
+        first: [(tag, rx) for tag, rx in resolvers if tag != "tag:yaml.org,2002:bool"]
+        for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+    }
+    pattern = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
+    cls.add_implicit_resolver("tag:yaml.org,2002:bool", pattern, list("tTfF"))
+
+
+_yaml12_bools(_Loader)
+_yaml12_bools(_Dumper)
+
+
+def read_yaml(text: str) -> Any:
+    """Parse scene YAML safely, with YAML 1.2 booleans."""
+    return yaml.load(text, Loader=_Loader)
+
+
+def dump_yaml(data: Any) -> str:
+    """Write scene YAML that :func:`read_yaml` reads back unchanged (flow style for short lists)."""
+    return yaml.dump(data, Dumper=_Dumper, sort_keys=False, default_flow_style=None, width=110)
+
+
 # ----------------------------------------------------------------------------- loading
 
 
@@ -135,7 +170,7 @@ def load_scene(path: str | Path) -> SceneSpec:
     if not path.is_file():
         raise InputError.single(src, "file", "an existing scene YAML file", "no such file")
     try:
-        data = yaml.safe_load(path.read_text())
+        data = read_yaml(path.read_text())
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark else "file"
@@ -146,7 +181,7 @@ def load_scene(path: str | Path) -> SceneSpec:
 def save_scene(scene: SceneSpec, path: str | Path) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(yaml.safe_dump(scene.to_dict(), sort_keys=False, default_flow_style=None, width=110))
+    path.write_text(dump_yaml(scene.to_dict()))
 
 
 def parse_scene(data: Any, src: str = "<scene>", path: Path | None = None) -> SceneSpec:

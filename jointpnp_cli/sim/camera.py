@@ -31,9 +31,9 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import pybullet
 
 from jointpnp_cli.config import CameraConfig, Config
+from jointpnp_cli.sim.bullet import pybullet
 
 if TYPE_CHECKING:
     from jointpnp_cli.scene.spec import CameraSpec, SceneSpec, TableSpec

@@ -14,61 +14,61 @@ tables:
 objects:
 - name: pick
   model: ycb/bleach_cleanser
-  'on': pick_table
+  on: pick_table
   xy: [0.3758, -0.4145]
   yaw: 2.9302
   role: pick
 - name: n1
   model: pybullet/random_urdfs/198
-  'on': pick_table
+  on: pick_table
   xy: [0.3478, -0.5343]
   yaw: -0.1439
   role: clutter
 - name: n2
   model: pybullet/random_urdfs/792
-  'on': pick_table
+  on: pick_table
   xy: [0.5241, -0.3469]
   yaw: -2.6257
   role: clutter
 - name: n3
   model: ycb/mustard_bottle
-  'on': pick_table
+  on: pick_table
   xy: [0.4772, -0.5568]
   yaw: 2.981
   role: clutter
 - name: p1
   model: pybullet/random_urdfs/745
-  'on': place_table
+  on: place_table
   xy: [0.6448, 0.4304]
   yaw: -1.6165
   role: clutter
 - name: p2
   model: pybullet/random_urdfs/067
-  'on': place_table
+  on: place_table
   xy: [0.7739, 0.4269]
   yaw: 2.7222
   role: clutter
 - name: p3
   model: pybullet/random_urdfs/258
-  'on': place_table
+  on: place_table
   xy: [0.9104, 0.387]
   yaw: 1.1897
   role: clutter
 - name: p4
   model: ycb/tumbler
-  'on': place_table
+  on: place_table
   xy: [0.8687, 0.3211]
   yaw: -0.2623
   role: clutter
 - name: p5
   model: ycb/gelatin_box
-  'on': place_table
+  on: place_table
   xy: [0.599, 0.5562]
   yaw: -2.2871
   role: clutter
 - name: p6
   model: ycb/potted_meat_can
-  'on': place_table
+  on: place_table
   xy: [0.7362, 0.3016]
   yaw: 0.1238
   role: clutter

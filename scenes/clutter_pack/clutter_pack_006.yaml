@@ -14,61 +14,61 @@ tables:
 objects:
 - name: pick
   model: ycb/mug
-  'on': pick_table
+  on: pick_table
   xy: [0.4228, -0.3636]
   yaw: 0.7867
   role: pick
 - name: n1
   model: pybullet/random_urdfs/236
-  'on': pick_table
+  on: pick_table
   xy: [0.5165, -0.5136]
   yaw: -2.798
   role: clutter
 - name: n2
   model: pybullet/random_urdfs/984
-  'on': pick_table
+  on: pick_table
   xy: [0.5961, -0.397]
   yaw: -2.6083
   role: clutter
 - name: n3
   model: ycb/chips_can
-  'on': pick_table
+  on: pick_table
   xy: [0.546, -0.2592]
   yaw: 0.1586
   role: clutter
 - name: n4
   model: pybullet/random_urdfs/960
-  'on': pick_table
+  on: pick_table
   xy: [0.3268, -0.4792]
   yaw: 0.3386
   role: clutter
 - name: n5
   model: ycb/mustard_bottle
-  'on': pick_table
+  on: pick_table
   xy: [0.3097, -0.2874]
   yaw: 1.3886
   role: clutter
 - name: p1
   model: ycb/sugar_box
-  'on': place_table
+  on: place_table
   xy: [0.5841, 0.3139]
   yaw: 1.3512
   role: clutter
 - name: p2
   model: pybullet/random_urdfs/792
-  'on': place_table
+  on: place_table
   xy: [0.4652, 0.2902]
   yaw: -1.8361
   role: clutter
 - name: p3
   model: ycb/tumbler
-  'on': place_table
+  on: place_table
   xy: [0.452, 0.4189]
   yaw: 1.6016
   role: clutter
 - name: p4
   model: pybullet/random_urdfs/745
-  'on': place_table
+  on: place_table
   xy: [0.5653, 0.4911]
   yaw: 3.0587
   role: clutter

@@ -14,61 +14,61 @@ tables:
 objects:
 - name: pick
   model: ycb/mustard_bottle
-  'on': pick_table
+  on: pick_table
   xy: [0.3734, -0.4153]
   yaw: -3.1186
   role: pick
 - name: n1
   model: pybullet/random_urdfs/067
-  'on': pick_table
+  on: pick_table
   xy: [0.3219, -0.5498]
   yaw: -0.0905
   role: clutter
 - name: n2
   model: ycb/bleach_cleanser
-  'on': pick_table
+  on: pick_table
   xy: [0.5139, -0.3851]
   yaw: 2.7694
   role: clutter
 - name: n3
   model: pybullet/random_urdfs/740
-  'on': pick_table
+  on: pick_table
   xy: [0.5244, -0.5035]
   yaw: 2.7274
   role: clutter
 - name: n4
   model: ycb/potted_meat_can
-  'on': pick_table
+  on: pick_table
   xy: [0.4006, -0.2972]
   yaw: 1.3582
   role: clutter
 - name: n5
   model: ycb/chips_can
-  'on': pick_table
+  on: pick_table
   xy: [0.3158, -0.2845]
   yaw: 1.8141
   role: clutter
 - name: p1
   model: ycb/sugar_box
-  'on': place_table
+  on: place_table
   xy: [0.4589, 0.4073]
   yaw: 0.2039
   role: clutter
 - name: p2
   model: pybullet/random_urdfs/984
-  'on': place_table
+  on: place_table
   xy: [0.5874, 0.4634]
   yaw: 0.0225
   role: clutter
 - name: p3
   model: pybullet/random_urdfs/198
-  'on': place_table
+  on: place_table
   xy: [0.7362, 0.5271]
   yaw: 2.9087
   role: clutter
 - name: p4
   model: ycb/pitcher
-  'on': place_table
+  on: place_table
   xy: [0.7326, 0.3381]
   yaw: -1.6537
   role: clutter

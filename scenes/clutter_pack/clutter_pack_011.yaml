@@ -14,43 +14,43 @@ tables:
 objects:
 - name: pick
   model: ycb/cracker_box
-  'on': pick_table
+  on: pick_table
   xy: [0.4901, -0.3455]
   yaw: -0.8507
   role: pick
 - name: n1
   model: pybullet/random_urdfs/984
-  'on': pick_table
+  on: pick_table
   xy: [0.3864, -0.4164]
   yaw: -0.8716
   role: clutter
 - name: n2
   model: ycb/chips_can
-  'on': pick_table
+  on: pick_table
   xy: [0.3083, -0.3094]
   yaw: -0.4788
   role: clutter
 - name: n3
   model: ycb/sugar_box
-  'on': pick_table
+  on: pick_table
   xy: [0.5146, -0.5375]
   yaw: -2.4646
   role: clutter
 - name: p1
   model: ycb/pitcher
-  'on': place_table
+  on: place_table
   xy: [0.6202, 0.3598]
   yaw: -0.4625
   role: clutter
 - name: p2
   model: ycb/tumbler
-  'on': place_table
+  on: place_table
   xy: [0.7047, 0.2218]
   yaw: 1.269
   role: clutter
 - name: p3
   model: ycb/wood_block
-  'on': place_table
+  on: place_table
   xy: [0.5734, 0.5272]
   yaw: 0.2326
   role: clutter

@@ -14,49 +14,49 @@ tables:
 objects:
 - name: pick
   model: ycb/bleach_cleanser
-  'on': pick_table
+  on: pick_table
   xy: [0.4138, -0.3806]
   yaw: -0.1443
   role: pick
 - name: n1
   model: pybullet/random_urdfs/745
-  'on': pick_table
+  on: pick_table
   xy: [0.4313, -0.5281]
   yaw: 1.283
   role: clutter
 - name: n2
   model: pybullet/random_urdfs/236
-  'on': pick_table
+  on: pick_table
   xy: [0.5824, -0.4667]
   yaw: 1.5497
   role: clutter
 - name: n3
   model: pybullet/random_urdfs/258
-  'on': pick_table
+  on: pick_table
   xy: [0.3428, -0.2785]
   yaw: 2.262
   role: clutter
 - name: n4
   model: ycb/pudding_box
-  'on': pick_table
+  on: pick_table
   xy: [0.5518, -0.3111]
   yaw: -2.4019
   role: clutter
 - name: p1
   model: pybullet/random_urdfs/740
-  'on': place_table
+  on: place_table
   xy: [0.4156, 0.6526]
   yaw: -2.0499
   role: clutter
 - name: p2
   model: pybullet/random_urdfs/792
-  'on': place_table
+  on: place_table
   xy: [0.5598, 0.62]
   yaw: 1.5683
   role: clutter
 - name: p3
   model: pybullet/random_urdfs/072
-  'on': place_table
+  on: place_table
   xy: [0.411, 0.4904]
   yaw: 0.0155
   role: clutter

@@ -13,19 +13,19 @@ tables:
 objects:
 - name: pick
   model: ycb/sugar_box
-  'on': pick_table
+  on: pick_table
   xy: [0.45, -0.32]
   yaw: 0.0
   role: pick
 - name: c1
   model: ycb/soup_can
-  'on': place_table
+  on: place_table
   xy: [0.9, 0.6]
   yaw: 0.0
   role: clutter
 - name: c2
   model: ycb/cracker_box
-  'on': place_table
+  on: place_table
   xy: [0.45, 0.62]
   yaw: 0.0
   role: clutter

@@ -13,25 +13,25 @@ tables:
 objects:
 - name: cup1
   model: ycb/cup_small
-  'on': pick_table
+  on: pick_table
   xy: [0.659, -0.2873]
   yaw: 0.8644
   role: pick
 - name: cup2
   model: ycb/cup_medium
-  'on': pick_table
+  on: pick_table
   xy: [0.4471, -0.467]
   yaw: 0.9447
   role: pick
 - name: cup3
   model: ycb/cup_large
-  'on': pick_table
+  on: pick_table
   xy: [0.3559, -0.623]
   yaw: -0.5991
   role: pick
 - name: cup4
   model: ycb/tumbler
-  'on': pick_table
+  on: pick_table
   xy: [0.4806, -0.3137]
   yaw: -1.5388
   role: pick

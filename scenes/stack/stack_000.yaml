@@ -13,31 +13,31 @@ tables:
 objects:
 - name: block1
   model: ycb/block_cube_large
-  'on': pick_table
+  on: pick_table
   xy: [0.3402, -0.5606]
   yaw: 1.7147
   role: pick
 - name: block2
   model: ycb/block_brick
-  'on': pick_table
+  on: pick_table
   xy: [0.5115, -0.4436]
   yaw: 0.7785
   role: pick
 - name: block3
   model: ycb/block_cube
-  'on': pick_table
+  on: pick_table
   xy: [0.3497, -0.3258]
   yaw: -1.5335
   role: pick
 - name: block4
   model: ycb/block_cube_small
-  'on': pick_table
+  on: pick_table
   xy: [0.4867, -0.2529]
   yaw: -2.9181
   role: pick
 - name: block5
   model: ycb/block_tall
-  'on': pick_table
+  on: pick_table
   xy: [0.6366, -0.3023]
   yaw: 0.4142
   role: pick

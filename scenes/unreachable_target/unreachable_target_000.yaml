@@ -14,31 +14,31 @@ tables:
 objects:
 - name: pick
   model: ycb/cracker_box
-  'on': pick_table
+  on: pick_table
   xy: [0.5423, -0.2763]
   yaw: 0.2752
   role: pick
 - name: c1
   model: ycb/wood_block
-  'on': place_table
+  on: place_table
   xy: [0.8225, 0.5593]
   yaw: 1.6047
   role: clutter
 - name: c2
   model: ycb/soup_can
-  'on': place_table
+  on: place_table
   xy: [0.9439, 0.3598]
   yaw: 1.9865
   role: clutter
 - name: c3
   model: ycb/mustard_bottle
-  'on': place_table
+  on: place_table
   xy: [0.6288, 0.6323]
   yaw: 0.2364
   role: clutter
 - name: c4
   model: pybullet/random_urdfs/740
-  'on': place_table
+  on: place_table
   xy: [0.4039, 0.6457]
   yaw: 2.5062
   role: clutter

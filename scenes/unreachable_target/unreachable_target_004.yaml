@@ -14,37 +14,37 @@ tables:
 objects:
 - name: pick
   model: ycb/sugar_box
-  'on': pick_table
+  on: pick_table
   xy: [0.4613, -0.3034]
   yaw: -2.3332
   role: pick
 - name: c1
   model: ycb/mug
-  'on': place_table
+  on: place_table
   xy: [0.7835, 0.4795]
   yaw: 2.8117
   role: clutter
 - name: c2
   model: ycb/tumbler
-  'on': place_table
+  on: place_table
   xy: [0.7981, 0.2496]
   yaw: 1.462
   role: clutter
 - name: c3
   model: pybullet/random_urdfs/740
-  'on': place_table
+  on: place_table
   xy: [0.5143, 0.523]
   yaw: -1.1324
   role: clutter
 - name: c4
   model: ycb/bleach_cleanser
-  'on': place_table
+  on: place_table
   xy: [0.6035, 0.3461]
   yaw: 0.8969
   role: clutter
 - name: c5
   model: ycb/pudding_box
-  'on': place_table
+  on: place_table
   xy: [0.9415, 0.3284]
   yaw: 2.285
   role: clutter

@@ -14,49 +14,49 @@ tables:
 objects:
 - name: pick
   model: ycb/sugar_box
-  'on': pick_table
+  on: pick_table
   xy: [0.3684, -0.2758]
   yaw: -0.5578
   role: pick
 - name: c1
   model: pybullet/random_urdfs/347
-  'on': place_table
+  on: place_table
   xy: [0.7118, 0.4906]
   yaw: -2.135
   role: clutter
 - name: c2
   model: ycb/wood_block
-  'on': place_table
+  on: place_table
   xy: [0.8216, 0.2592]
   yaw: 1.7294
   role: clutter
 - name: c3
   model: pybullet/random_urdfs/984
-  'on': place_table
+  on: place_table
   xy: [0.6012, 0.318]
   yaw: -2.7333
   role: clutter
 - name: c4
   model: ycb/potted_meat_can
-  'on': place_table
+  on: place_table
   xy: [0.4931, 0.5295]
   yaw: -0.5035
   role: clutter
 - name: c5
   model: pybullet/random_urdfs/740
-  'on': place_table
+  on: place_table
   xy: [0.8053, 0.6628]
   yaw: -1.7417
   role: clutter
 - name: c6
   model: pybullet/random_urdfs/792
-  'on': place_table
+  on: place_table
   xy: [0.9999, 0.2645]
   yaw: 1.5167
   role: clutter
 - name: c7
   model: pybullet/random_urdfs/258
-  'on': place_table
+  on: place_table
   xy: [0.5945, 0.6596]
   yaw: 1.2902
   role: clutter

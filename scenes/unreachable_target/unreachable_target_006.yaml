@@ -14,31 +14,31 @@ tables:
 objects:
 - name: pick
   model: ycb/chips_can
-  'on': pick_table
+  on: pick_table
   xy: [0.5405, -0.3536]
   yaw: 0.502
   role: pick
 - name: c1
   model: ycb/soup_can
-  'on': place_table
+  on: place_table
   xy: [0.6115, 0.6383]
   yaw: -0.1127
   role: clutter
 - name: c2
   model: pybullet/random_urdfs/072
-  'on': place_table
+  on: place_table
   xy: [0.5815, 0.3908]
   yaw: -2.9973
   role: clutter
 - name: c3
   model: ycb/pudding_box
-  'on': place_table
+  on: place_table
   xy: [0.7941, 0.5291]
   yaw: -0.6246
   role: clutter
 - name: c4
   model: ycb/mustard_bottle
-  'on': place_table
+  on: place_table
   xy: [0.7478, 0.2333]
   yaw: 2.3659
   role: clutter

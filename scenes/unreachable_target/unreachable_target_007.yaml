@@ -14,37 +14,37 @@ tables:
 objects:
 - name: pick
   model: ycb/chips_can
-  'on': pick_table
+  on: pick_table
   xy: [0.5791, -0.2703]
   yaw: -0.0349
   role: pick
 - name: c1
   model: pybullet/random_urdfs/740
-  'on': place_table
+  on: place_table
   xy: [0.6109, 0.6641]
   yaw: 0.8886
   role: clutter
 - name: c2
   model: ycb/gelatin_box
-  'on': place_table
+  on: place_table
   xy: [0.8086, 0.5622]
   yaw: 2.5999
   role: clutter
 - name: c3
   model: ycb/potted_meat_can
-  'on': place_table
+  on: place_table
   xy: [0.6442, 0.4649]
   yaw: 2.133
   role: clutter
 - name: c4
   model: pybullet/random_urdfs/347
-  'on': place_table
+  on: place_table
   xy: [0.9798, 0.3691]
   yaw: -2.8302
   role: clutter
 - name: c5
   model: ycb/coffee_can
-  'on': place_table
+  on: place_table
   xy: [0.8111, 0.2294]
   yaw: -1.3948
   role: clutter

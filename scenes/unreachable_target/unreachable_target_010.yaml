@@ -14,37 +14,37 @@ tables:
 objects:
 - name: pick
   model: ycb/coffee_can
-  'on': pick_table
+  on: pick_table
   xy: [0.3294, -0.4554]
   yaw: -2.6182
   role: pick
 - name: c1
   model: ycb/mustard_bottle
-  'on': place_table
+  on: place_table
   xy: [0.728, 0.6705]
   yaw: 3.1117
   role: clutter
 - name: c2
   model: ycb/mug
-  'on': place_table
+  on: place_table
   xy: [0.4887, 0.5136]
   yaw: 1.2703
   role: clutter
 - name: c3
   model: ycb/softball
-  'on': place_table
+  on: place_table
   xy: [0.7675, 0.4693]
   yaw: 1.7051
   role: clutter
 - name: c4
   model: pybullet/random_urdfs/347
-  'on': place_table
+  on: place_table
   xy: [0.6748, 0.2817]
   yaw: -2.3275
   role: clutter
 - name: c5
   model: ycb/bleach_cleanser
-  'on': place_table
+  on: place_table
   xy: [0.8801, 0.3154]
   yaw: -0.7169
   role: clutter

@@ -14,31 +14,31 @@ tables:
 objects:
 - name: pick
   model: ycb/soup_can
-  'on': pick_table
+  on: pick_table
   xy: [0.5032, -0.2554]
   yaw: -2.5954
   role: pick
 - name: c1
   model: ycb/bleach_cleanser
-  'on': place_table
+  on: place_table
   xy: [0.8244, 0.3988]
   yaw: 0.0863
   role: clutter
 - name: c2
   model: ycb/pitcher
-  'on': place_table
+  on: place_table
   xy: [0.5788, 0.5269]
   yaw: 0.3194
   role: clutter
 - name: c3
   model: pybullet/random_urdfs/984
-  'on': place_table
+  on: place_table
   xy: [1.007, 0.266]
   yaw: -0.0736
   role: clutter
 - name: c4
   model: pybullet/random_urdfs/347
-  'on': place_table
+  on: place_table
   xy: [0.7875, 0.6474]
   yaw: 1.0255
   role: clutter

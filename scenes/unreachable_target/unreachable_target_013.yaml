@@ -14,37 +14,37 @@ tables:
 objects:
 - name: pick
   model: ycb/soup_can
-  'on': pick_table
+  on: pick_table
   xy: [0.4824, -0.3012]
   yaw: 0.3798
   role: pick
 - name: c1
   model: ycb/bleach_cleanser
-  'on': place_table
+  on: place_table
   xy: [0.8525, 0.3943]
   yaw: 1.2391
   role: clutter
 - name: c2
   model: pybullet/random_urdfs/745
-  'on': place_table
+  on: place_table
   xy: [0.7819, 0.5911]
   yaw: 1.788
   role: clutter
 - name: c3
   model: ycb/sugar_box
-  'on': place_table
+  on: place_table
   xy: [0.9142, 0.2002]
   yaw: -2.9199
   role: clutter
 - name: c4
   model: pybullet/random_urdfs/347
-  'on': place_table
+  on: place_table
   xy: [0.5119, 0.5227]
   yaw: -2.677
   role: clutter
 - name: c5
   model: pybullet/random_urdfs/668
-  'on': place_table
+  on: place_table
   xy: [0.6536, 0.2966]
   yaw: 2.0948
   role: clutter

@@ -14,31 +14,31 @@ tables:
 objects:
 - name: pick
   model: ycb/potted_meat_can
-  'on': pick_table
+  on: pick_table
   xy: [0.4835, -0.3194]
   yaw: 2.1253
   role: pick
 - name: c1
   model: pybullet/random_urdfs/347
-  'on': place_table
+  on: place_table
   xy: [0.8952, 0.3281]
   yaw: -1.0191
   role: clutter
 - name: c2
   model: pybullet/random_urdfs/072
-  'on': place_table
+  on: place_table
   xy: [0.699, 0.3427]
   yaw: 0.0288
   role: clutter
 - name: c3
   model: ycb/bleach_cleanser
-  'on': place_table
+  on: place_table
   xy: [0.8231, 0.6234]
   yaw: -1.5172
   role: clutter
 - name: c4
   model: ycb/pudding_box
-  'on': place_table
+  on: place_table
   xy: [0.5546, 0.4934]
   yaw: 2.7686
   role: clutter

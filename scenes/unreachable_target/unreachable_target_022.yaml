@@ -14,37 +14,37 @@ tables:
 objects:
 - name: pick
   model: ycb/potted_meat_can
-  'on': pick_table
+  on: pick_table
   xy: [0.5003, -0.3752]
   yaw: 3.0075
   role: pick
 - name: c1
   model: ycb/tumbler
-  'on': place_table
+  on: place_table
   xy: [0.9076, 0.408]
   yaw: 2.6702
   role: clutter
 - name: c2
   model: ycb/pitcher
-  'on': place_table
+  on: place_table
   xy: [0.6437, 0.5933]
   yaw: -0.9529
   role: clutter
 - name: c3
   model: ycb/soup_can
-  'on': place_table
+  on: place_table
   xy: [0.7538, 0.3626]
   yaw: 1.89
   role: clutter
 - name: c4
   model: pybullet/random_urdfs/236
-  'on': place_table
+  on: place_table
   xy: [0.5926, 0.3104]
   yaw: 0.2733
   role: clutter
 - name: c5
   model: ycb/mustard_bottle
-  'on': place_table
+  on: place_table
   xy: [0.8614, 0.2176]
   yaw: -2.8659
   role: clutter
