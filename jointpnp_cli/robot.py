@@ -111,7 +111,13 @@ COLORS = {
     "hand_dark": (0.16, 0.16, 0.18, 1.0),
     "finger_black": (0.05, 0.05, 0.05, 1.0),
     "adapter_steel": (0.45, 0.45, 0.48, 1.0),
+    "pad_rubber": (0.35, 0.38, 0.42, 1.0),
 }
+
+# Friction pads on the inner (+z) face of every finger link: PyBullet multiplies the pad's and the object's
+# coefficients; these are the measured setting V4 of grasp-physics.md (the sim re-applies its config values).
+PAD_THICKNESS = 0.003  # m, visual only: the pad is the inner face of the link's collision box
+PAD_CONTACT = {"lateral_friction": 1.5, "spinning_friction": 0.005, "stiffness": 3.0e4, "damping": 100.0}
 
 # ----------------------------------------------------------------------------- XML pieces
 
@@ -182,11 +188,21 @@ def link(
     moments: Sequence[float],
     shapes: Sequence[Shape] = (),
     collide: bool = True,
+    contact: dict[str, float] | None = None,
+    visuals: Sequence[Shape] = (),
 ) -> str:
-    """A ``<link>`` with explicit inertia; each shape becomes a visual (and, if ``collide``, a collision)."""
+    """A ``<link>`` with explicit inertia; each shape becomes a visual (and, if ``collide``, a collision).
+
+    ``visuals`` are drawn only. ``contact`` adds PyBullet's ``<contact>`` element (lateral_friction,
+    spinning_friction, stiffness, damping).
+    """
     lines = [f'  <link name="{name}">', _inertial(mass, com, moments)]
     for shape in shapes:
         lines += _shape_xml(shape, collide)
+    for shape in visuals:
+        lines += _shape_xml(shape, collide=False)
+    if contact:
+        lines.append("    <contact>" + "".join(f'<{k} value="{_num(v)}"/>' for k, v in contact.items()) + "</contact>")
     return "\n".join([*lines, "  </link>"])
 
 
@@ -276,17 +292,23 @@ def _finger(k: int, parent: str, xyz: Sequence[float], rpy: Sequence[float] = (0
     In the finger frame the finger points +x; both joints turn about ``FINGER_AXIS``.
     """
     px = PROXIMAL_SIZE[0]
-    dx = DISTAL_SIZE[0]
     prox, dist = PROXIMAL_LINKS[k], DISTAL_LINKS[k]
-    prox_shape: Shape = (box(PROXIMAL_SIZE), (px / 2, 0, 0), "finger_black")
-    dist_shape: Shape = (box(DISTAL_SIZE), (dx / 2, 0, 0), "finger_black")
     prox_limit, dist_limit = _finger_limit("proximal", PROXIMAL_RANGE), _finger_limit("distal", DISTAL_RANGE)
+    prox_inertia, dist_inertia = box_inertia(PROXIMAL_MASS, PROXIMAL_SIZE), box_inertia(DISTAL_MASS, DISTAL_SIZE)
     return [
-        link(prox, PROXIMAL_MASS, (px / 2, 0, 0), box_inertia(PROXIMAL_MASS, PROXIMAL_SIZE), [prox_shape]),
+        _finger_link(prox, PROXIMAL_MASS, PROXIMAL_SIZE, prox_inertia),
         joint(PROXIMAL_JOINTS[k], parent, prox, xyz, rpy, FINGER_AXIS, prox_limit),
-        link(dist, DISTAL_MASS, (dx / 2, 0, 0), box_inertia(DISTAL_MASS, DISTAL_SIZE), [dist_shape]),
+        _finger_link(dist, DISTAL_MASS, DISTAL_SIZE, dist_inertia),
         joint(DISTAL_JOINTS[k], prox, dist, (px, 0, 0), (0, 0, 0), FINGER_AXIS, dist_limit),
     ]
+
+
+def _finger_link(name: str, mass: float, size: Vec3, inertia: Vec3) -> str:
+    """A finger link: a box from its axle along +x, with a friction pad drawn on its inner (+z) face."""
+    centre: Vec3 = (size[0] / 2, 0, 0)
+    pad_size: Vec3 = (size[0] * 0.85, size[1], PAD_THICKNESS)
+    pad: Shape = (box(pad_size), (size[0] / 2, 0, size[2] / 2 + PAD_THICKNESS / 2 - 0.001), "pad_rubber")
+    return link(name, mass, centre, inertia, [(box(size), centre, "finger_black")], contact=PAD_CONTACT, visuals=[pad])
 
 
 def _swivel_finger(k: int) -> list[str]:

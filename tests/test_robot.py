@@ -89,6 +89,15 @@ def test_floating_hand_loads(client: BulletClient) -> None:
     assert client.getDynamicsInfo(body, -1)[3] == pytest.approx(robot.ADAPTER_COM)
 
 
+def test_finger_links_carry_friction_pads(client: BulletClient) -> None:
+    body, _, links = _load(client, arm=False)
+    for name in robot.PROXIMAL_LINKS + robot.DISTAL_LINKS:
+        info = client.getDynamicsInfo(body, links[name])
+        assert info[1] == pytest.approx(robot.PAD_CONTACT["lateral_friction"]), name
+        assert info[7] == pytest.approx(robot.PAD_CONTACT["spinning_friction"]), name
+    assert client.getDynamicsInfo(body, links["shell"])[1] == pytest.approx(0.5), "the shell has default friction"
+
+
 @pytest.mark.sim
 def test_hand_geometry_at_zero(client: BulletClient) -> None:
     """At q = 0 the shell's top (the palm surface) is 0.140 m beyond the flange; fingers as specified."""
