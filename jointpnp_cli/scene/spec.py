@@ -283,28 +283,22 @@ def _parse_target(v: FieldReader, d: dict, fld: str) -> TargetSpec:
 def _parse_cameras(v: FieldReader, val: Any) -> tuple[CameraSpec, ...] | None:
     if val == "default":
         return None
-    if not isinstance(val, list) or not val:
+    if not isinstance(val, list):
         v.fail("cameras", "'default' or a non-empty list of {eye, target, fov, width, height}", val)
         return None
-    cams = []
-    for i, d in enumerate(val):
-        fld = f"cameras[{i}]"
-        if not isinstance(d, dict):
-            v.fail(fld, "a mapping {eye, target, fov, width, height}", d)
-            continue
-        v.unknown(d, {"eye", "target", "fov", "width", "height", "up"}, fld)
-        fov = v.number(d, "fov", f"{fld}.fov", default=55.0, positive=True)
-        cams.append(
-            CameraSpec(
-                eye=v.vector(d, "eye", f"{fld}.eye", 3),
-                target=v.vector(d, "target", f"{fld}.target", 3),
-                fov=fov,
-                width=_pixels(v, d, "width", f"{fld}.width", 320),
-                height=_pixels(v, d, "height", f"{fld}.height", 240),
-                up=v.vector(d, "up", f"{fld}.up", 3, default=(0.0, 0.0, 1.0)),
-            )
-        )
-    return tuple(cams)
+    return tuple(v.items({"cameras": val}, "cameras", _parse_camera))
+
+
+def _parse_camera(v: FieldReader, d: dict, fld: str) -> CameraSpec:
+    v.unknown(d, {"eye", "target", "fov", "width", "height", "up"}, fld)
+    return CameraSpec(
+        eye=v.vector(d, "eye", f"{fld}.eye", 3),
+        target=v.vector(d, "target", f"{fld}.target", 3),
+        fov=v.number(d, "fov", f"{fld}.fov", default=55.0, positive=True),
+        width=_pixels(v, d, "width", f"{fld}.width", 320),
+        height=_pixels(v, d, "height", f"{fld}.height", 240),
+        up=v.vector(d, "up", f"{fld}.up", 3, default=(0.0, 0.0, 1.0)),
+    )
 
 
 def _pixels(v: FieldReader, d: dict, key: str, fld: str, default: int) -> int:
