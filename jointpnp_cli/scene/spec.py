@@ -137,7 +137,7 @@ class _Dumper(yaml.SafeDumper):
     """A safe dumper that writes ``on`` (and yes/no/off) unquoted, as :class:`_Loader` reads them."""
 
 
-def _yaml12_bools(cls: type) -> None:
+def _yaml12_bools(cls: type[yaml.SafeLoader] | type[yaml.SafeDumper]) -> None:
     cls.yaml_implicit_resolvers = {
         first: [(tag, rx) for tag, rx in resolvers if tag != "tag:yaml.org,2002:bool"]
         for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()

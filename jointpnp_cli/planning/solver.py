@@ -1,0 +1,381 @@
+"""Augmented-Lagrangian solver: ``min f(x)  s.t.  g(x) ≤ 0, h(x) = 0, lower ≤ x ≤ upper`` (DESIGN §6 "Solver").
+
+f, g and h come from a :class:`Problem` as *named terms* of torch float64 functions of a batch ``x (B, n)``;
+gradients come from autograd. Outer loop (PHR / Powell–Hestenes–Rockafellar, per initialisation):
+
+* merit ``L(x) = f + Σ_i [max(0, λ_i + μ g_i)² − λ_i²]/(2μ) + Σ_j [ν_j h_j + ½ μ h_j²]``,
+* inner: scipy ``L-BFGS-B`` (the paper's "BFGS with projections") on L with the box bounds, ``inner_iters`` steps,
+* multipliers ``λ ← clip(λ + μ g, 0, λ_max)``, ``ν ← ν + μ h``; penalty ``μ ← min(ρ μ, μ_max)`` when the
+  violation ``max(g⁺, |h|)`` did not shrink to ``shrink ×`` its previous value,
+* stop when the violation is ≤ ``tol`` and the objective or the step stopped moving (``ftol``, ``xtol``), when
+  ``μ = μ_max`` and the violation stalls for ``stall_iters`` iterations, or after ``outer_iters``.
+
+Several initialisations: with ``batched`` each is solved by its own outer loop and its own L-BFGS-B (exactly the
+algorithm of a lone solve) in its own thread, and every merit evaluation they ask for is gathered into ONE torch
+pass over the batch of still-running inits (:mod:`lockstep`): passes = the longest solve's, not the sum. (One
+L-BFGS-B run on the stacked vector with the summed merits was measured first: it shares one line search and one
+curvature memory between the inits, needed as many passes as all lone solves together and reached different,
+often worse, local optima; see ``benchmarks/perf_solver.py``.) Rows of x must be independent in the problem.
+:func:`solve` keeps the best feasible result (lowest f among violation ≤ tol), else the least infeasible.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+from enum import StrEnum
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+import torch
+from scipy.optimize import Bounds, minimize
+
+from jointpnp_cli.config import SolverConfig
+from jointpnp_cli.planning.lockstep import Lockstep
+
+Terms = dict[str, torch.Tensor]
+
+
+class SolveStatus(StrEnum):
+    """Outcome of one solve: feasible (every violation ≤ tol), infeasible, no initialisation, non-finite, error."""
+
+    FEASIBLE = "feasible"
+    INFEASIBLE = "infeasible"
+    NO_INIT = "no_init"
+    NAN = "nan"
+    ERROR = "error"
+
+
+@runtime_checkable
+class Problem(Protocol):
+    """A problem of named terms, batched over ``x (B, n)`` float64 (any device).
+
+    ``bounds``: ``(lower, upper)`` arrays ``(n,)`` (±inf allowed). ``cost_terms(x)``: name → ``(B,)``, summed into
+    f. ``constraint_terms(x)``: name → ``(B, m)`` (or ``(B,)``) values of g ≤ 0. ``equality_terms(x)``: name →
+    ``(B, p)`` values of h = 0 (``{}`` if none). Term names and sizes must not change between calls.
+    """
+
+    @property
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]: ...
+
+    def cost_terms(self, x: torch.Tensor) -> Terms: ...
+
+    def constraint_terms(self, x: torch.Tensor) -> Terms: ...
+
+    def equality_terms(self, x: torch.Tensor) -> Terms: ...
+
+
+@dataclass(frozen=True)
+class FunctionProblem:
+    """A :class:`Problem` from plain functions (tests, benchmarks, small problems)."""
+
+    lower: np.ndarray
+    upper: np.ndarray
+    costs: Callable[[torch.Tensor], Terms]
+    constraints: Callable[[torch.Tensor], Terms] = field(default=lambda x: {})
+    equalities: Callable[[torch.Tensor], Terms] = field(default=lambda x: {})
+
+    @property
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        return np.asarray(self.lower, dtype=float), np.asarray(self.upper, dtype=float)
+
+    def cost_terms(self, x: torch.Tensor) -> Terms:
+        return self.costs(x)
+
+    def constraint_terms(self, x: torch.Tensor) -> Terms:
+        return self.constraints(x)
+
+    def equality_terms(self, x: torch.Tensor) -> Terms:
+        return self.equalities(x)
+
+
+@dataclass(frozen=True)
+class SolveResult:
+    """One solution. ``x (n,)``; ``f`` = Σ ``costs``; ``violations``: per constraint term, the largest ``g⁺``
+    (``|h|`` for equalities); ``inner_iterations``/``evaluations``: L-BFGS-B iterations and merit evaluations (one
+    evaluation is one torch pass over the batch it ran in); ``wall_time_s``: time of this init's solve (batched:
+    of the batch it ran in; :func:`solve`: of all inits); ``multipliers``: final λ (ν) per term, the same sizes as
+    the terms (term names must be unique across constraints and equalities)."""
+
+    x: np.ndarray
+    status: SolveStatus
+    f: float
+    costs: dict[str, float]
+    violations: dict[str, float]
+    max_violation: float
+    outer_iterations: int
+    inner_iterations: int
+    evaluations: int
+    wall_time_s: float
+    init_index: int = 0
+    message: str = ""
+    multipliers: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def feasible(self) -> bool:
+        return self.status is SolveStatus.FEASIBLE
+
+
+@dataclass
+class _Run:
+    """Mutable state of one initialisation during its outer loop."""
+
+    index: int
+    x: np.ndarray
+    lam: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (m,) inequality multipliers
+    nu: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (p,) equality multipliers
+    mu: float = 1.0
+    f: float = float("inf")
+    violation: float = float("inf")
+    outer: int = 0
+    inner: int = 0
+    evals: int = 0
+    stall: int = 0
+    done: bool = False
+    error: str = ""
+    time_s: float = 0.0
+
+
+@dataclass(frozen=True)
+class _Request:
+    """One merit evaluation at ``x (n,)`` with multipliers ``lam (m,)``, ``nu (p,)`` (None: zeros) and penalty."""
+
+    x: np.ndarray
+    lam: np.ndarray | None
+    nu: np.ndarray | None
+    mu: float
+
+
+@dataclass(frozen=True)
+class _Eval:
+    """Merit value and gradient ``(n,)`` at a request's x, with f, g ``(m,)`` and h ``(p,)`` there."""
+
+    merit: float
+    grad: np.ndarray
+    f: float
+    g: np.ndarray
+    h: np.ndarray
+
+
+Evaluate = Callable[[_Request], _Eval]
+
+
+# ----------------------------------------------------------------------------- public API
+
+
+def solve(
+    problem: Problem, x0s: np.ndarray | Sequence[np.ndarray], cfg: SolverConfig | None = None, device: str = "cpu"
+) -> SolveResult:
+    """Solve from every row of ``x0s (K, n)`` and return the best (see :func:`best_result`)."""
+    start = time.perf_counter()
+    results = solve_each(problem, x0s, cfg, device)
+    if not results:
+        n = len(problem.bounds[0])
+        return SolveResult(np.full(n, np.nan), SolveStatus.NO_INIT, float("inf"), {}, {}, float("inf"), 0, 0, 0, 0.0)
+    return replace(best_result(results), wall_time_s=time.perf_counter() - start)
+
+
+def solve_each(
+    problem: Problem, x0s: np.ndarray | Sequence[np.ndarray], cfg: SolverConfig | None = None, device: str = "cpu"
+) -> list[SolveResult]:
+    """One :class:`SolveResult` per row of ``x0s (K, n)`` (clipped into the bounds first), in order."""
+    cfg = cfg or SolverConfig()
+    lower, upper = problem.bounds
+    x0 = np.asarray(x0s, dtype=np.float64).reshape(-1, len(lower)) if len(x0s) else np.zeros((0, len(lower)))
+    runs = [_Run(k, np.clip(row, lower, upper), mu=cfg.mu0) for k, row in enumerate(x0)]
+    dev = torch.device(device)
+
+    def batch(requests: Sequence[_Request]) -> list[_Eval]:
+        return _evaluate_batch(problem, requests, dev)
+
+    if cfg.batched and len(runs) > 1:
+        _solve_lockstep(problem, runs, cfg, batch)
+    else:
+        for r in runs:
+            _solve_guarded(problem, r, cfg, lambda q: batch([q])[0])
+    return [_result(problem, r, cfg, dev) for r in runs]
+
+
+def best_result(results: Sequence[SolveResult]) -> SolveResult:
+    """Lowest f among the feasible results, else the lowest max violation (ties: the first); NaN/error last."""
+    finite = [r for r in results if r.status in (SolveStatus.FEASIBLE, SolveStatus.INFEASIBLE)]
+    feasible = [r for r in finite if r.feasible]
+    if feasible:
+        return min(feasible, key=lambda r: r.f)
+    if finite:
+        return min(finite, key=lambda r: r.max_violation)
+    return results[0]
+
+
+# ----------------------------------------------------------------------------- outer loop
+
+
+def _solve_lockstep(
+    problem: Problem, runs: list[_Run], cfg: SolverConfig, batch: Callable[[Sequence[_Request]], list[_Eval]]
+) -> None:
+    """Each run in its own thread; their evaluations are gathered into one batched torch pass per round."""
+    lock: Lockstep[_Request, _Eval] = Lockstep(batch, len(runs))
+
+    def client(r: _Run) -> None:
+        try:
+            _solve_guarded(problem, r, cfg, lambda q: lock.call(r.index, q))
+        finally:
+            lock.leave()
+
+    threads = [threading.Thread(target=client, args=(r,), name=f"al-init-{r.index}", daemon=True) for r in runs]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+
+
+def _solve_guarded(problem: Problem, r: _Run, cfg: SolverConfig, evaluate: Evaluate) -> None:
+    """:func:`_solve_run`, with an exception (from the problem or the solver) recorded as the run's error."""
+    start = time.perf_counter()
+    try:
+        _solve_run(problem, r, cfg, evaluate)
+    except Exception as exc:  # a failing problem is a named outcome, not a crash of the planner
+        r.error = f"{type(exc).__name__}: {exc}"
+    finally:
+        r.time_s = time.perf_counter() - start
+
+
+def _solve_run(problem: Problem, r: _Run, cfg: SolverConfig, evaluate: Evaluate) -> None:
+    """The AL outer loop of one initialisation, updating ``r`` in place."""
+    e = evaluate(_Request(r.x, None, None, r.mu))
+    r.lam, r.nu, r.evals = np.zeros(e.g.size), np.zeros(e.h.size), r.evals + 1
+    r.f, r.violation = e.f, _violation(e.g, e.h)
+    lower, upper = problem.bounds
+    while not r.done:
+        x_prev = r.x
+        e = _inner(r, lower, upper, cfg, evaluate)
+        _update(r, e, float(np.max(np.abs(r.x - x_prev), initial=0.0)), cfg)
+        r.outer += 1
+        r.done = r.done or r.outer >= cfg.outer_iters or not np.isfinite(r.f)
+
+
+def _update(r: _Run, e: _Eval, dx: float, cfg: SolverConfig) -> None:
+    """Multiplier and penalty update after an inner solve (``e`` at the new x); sets ``done`` when converged."""
+    violation = _violation(e.g, e.h)
+    r.lam = np.clip(r.lam + r.mu * e.g, 0.0, cfg.lambda_max)
+    r.nu = np.clip(r.nu + r.mu * e.h, -cfg.lambda_max, cfg.lambda_max)
+    small_step = dx <= cfg.xtol or abs(e.f - r.f) <= cfg.ftol * max(1.0, abs(e.f))
+    stalled = r.mu >= cfg.mu_max and violation > max(cfg.tol, 0.99 * r.violation)
+    r.stall = r.stall + 1 if stalled else 0
+    r.done = (violation <= cfg.tol and small_step) or r.stall >= cfg.stall_iters
+    if violation > max(cfg.tol, cfg.shrink * r.violation):
+        r.mu = min(r.mu * cfg.rho, cfg.mu_max)
+    r.f, r.violation = e.f, violation
+
+
+def _violation(g: np.ndarray, h: np.ndarray) -> float:
+    return float(max(np.max(g, initial=0.0), np.max(np.abs(h), initial=0.0)))
+
+
+# ----------------------------------------------------------------------------- inner solve
+
+
+def _inner(r: _Run, lower: np.ndarray, upper: np.ndarray, cfg: SolverConfig, evaluate: Evaluate) -> _Eval:
+    """One L-BFGS-B solve of the merit at ``r``'s multipliers; moves ``r.x``; returns the evaluation there."""
+    last: list[tuple[np.ndarray, _Eval]] = []
+
+    def fun(x: np.ndarray) -> tuple[float, np.ndarray]:
+        e = evaluate(_Request(x.copy(), r.lam, r.nu, r.mu))
+        r.evals += 1
+        last[:] = [(x.copy(), e)]
+        if not (np.isfinite(e.merit) and np.all(np.isfinite(e.grad))):
+            return 1e30, np.zeros_like(x)  # makes the line search back off
+        return e.merit, e.grad
+
+    opts = {"maxiter": cfg.inner_iters, "gtol": cfg.inner_gtol, "ftol": cfg.inner_ftol, "maxcor": cfg.memory}
+    res = minimize(fun, r.x, jac=True, method="L-BFGS-B", bounds=Bounds(lower, upper), options=opts)
+    r.inner += int(res.nit)
+    r.x = np.clip(res.x, lower, upper)
+    if last and np.array_equal(last[0][0], r.x):
+        return last[0][1]
+    r.evals += 1
+    return evaluate(_Request(r.x, r.lam, r.nu, r.mu))
+
+
+def _evaluate_batch(problem: Problem, requests: Sequence[_Request], device: torch.device) -> list[_Eval]:
+    """One torch pass: the merits of ``requests`` (independent rows of one batch) and their gradients."""
+    x = torch.as_tensor(np.stack([q.x for q in requests]), dtype=torch.float64, device=device).requires_grad_(True)
+    with torch.enable_grad():  # grad mode is per thread, and a caller may hold no_grad
+        costs, cons, eqs = _terms(problem, x)
+        f, g, h = _sum(costs, x), _cat(cons, x), _cat(eqs, x)
+        lam = _rows([q.lam for q in requests], g)
+        nu = _rows([q.nu for q in requests], h)
+        mu = g.new_tensor([q.mu for q in requests])
+        shifted = torch.relu(lam + mu[:, None] * g)
+        merit = f + (shifted * shifted - lam * lam).sum(1) / (2.0 * mu) + (nu * h).sum(1) + 0.5 * mu * (h * h).sum(1)
+        (grad,) = torch.autograd.grad(merit.sum(), x, allow_unused=True, materialize_grads=True)
+    out = [t.detach().cpu().numpy().astype(np.float64) for t in (merit, grad, f, g, h)]
+    return [_Eval(float(out[0][k]), out[1][k], float(out[2][k]), out[3][k], out[4][k]) for k in range(len(requests))]
+
+
+def _rows(values: list[np.ndarray | None], like: torch.Tensor) -> torch.Tensor:
+    """Multipliers ``(B, m)`` as a tensor like ``like``; None rows are zeros; a size mismatch is an error."""
+    m = like.shape[1]
+    rows = [np.zeros(m) if v is None else v for v in values]
+    if any(len(v) != m for v in rows):
+        raise ValueError(f"constraint terms changed size between evaluations (now {m} values)")
+    return like.new_tensor(np.stack(rows)) if rows else like.new_zeros(0, m)
+
+
+# ----------------------------------------------------------------------------- evaluation helpers
+
+
+def _terms(problem: Problem, x: torch.Tensor) -> tuple[Terms, Terms, Terms]:
+    """The three term dicts at ``x (B, n)``, each value reshaped to ``(B,)`` (costs) or ``(B, m)``."""
+    b = x.shape[0]
+    costs = {k: v.reshape(b) for k, v in problem.cost_terms(x).items()}
+    cons = {k: v.reshape(b, -1) for k, v in problem.constraint_terms(x).items()}
+    eqs = {k: v.reshape(b, -1) for k, v in problem.equality_terms(x).items()}
+    return costs, cons, eqs
+
+
+def _sum(terms: Terms, x: torch.Tensor) -> torch.Tensor:
+    return torch.stack(list(terms.values()), 0).sum(0) if terms else x.new_zeros(x.shape[0])
+
+
+def _cat(terms: Terms, x: torch.Tensor) -> torch.Tensor:
+    return torch.cat(list(terms.values()), 1) if terms else x.new_zeros(x.shape[0], 0)
+
+
+def _result(problem: Problem, r: _Run, cfg: SolverConfig, device: torch.device) -> SolveResult:
+    """The final report of one run: per-term costs and violations at its x, and its status."""
+
+    def make(
+        status: SolveStatus, f: float, cost: dict[str, float], viol: dict[str, float], worst: float
+    ) -> SolveResult:
+        return SolveResult(
+            r.x, status, f, cost, viol, worst, r.outer, r.inner, r.evals, r.time_s, r.index, r.error, multipliers
+        )
+
+    multipliers: dict[str, np.ndarray] = {}
+    try:
+        with torch.no_grad():
+            costs, cons, eqs = _terms(problem, torch.as_tensor(r.x[None], dtype=torch.float64, device=device))
+    except Exception as exc:  # as in _solve_guarded
+        r.error = r.error or f"{type(exc).__name__}: {exc}"
+    if r.error:
+        return make(SolveStatus.ERROR, float("inf"), {}, {}, float("inf"))
+    cost = {k: float(v[0]) for k, v in costs.items()}
+    viol = {k: float(v[0].clamp_min(0).max()) if v.numel() else 0.0 for k, v in cons.items()}
+    viol |= {k: float(v[0].abs().max()) if v.numel() else 0.0 for k, v in eqs.items()}
+    multipliers |= _split(r.lam, cons) | _split(r.nu, eqs)
+    f, worst = float(sum(cost.values())), max(viol.values(), default=0.0)
+    if not all(np.isfinite([f, *viol.values()])) or not np.all(np.isfinite(r.x)):
+        return make(SolveStatus.NAN, f, cost, viol, float("nan"))
+    return make(SolveStatus.FEASIBLE if worst <= cfg.tol else SolveStatus.INFEASIBLE, f, cost, viol, worst)
+
+
+def _split(values: np.ndarray, terms: Terms) -> dict[str, np.ndarray]:
+    """``values`` (concatenated over ``terms``, e.g. multipliers) split per term."""
+    sizes = [v.shape[1] for v in terms.values()]
+    if len(values) != sum(sizes):
+        return {}
+    parts = np.split(values, np.cumsum(sizes)[:-1]) if sizes else []
+    return {name: part.copy() for name, part in zip(terms, parts, strict=True)}
