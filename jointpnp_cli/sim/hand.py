@@ -1,0 +1,302 @@
+"""Hand actuation in PyBullet: preshape, close with a force limit, passive distals, open, finger contacts.
+
+:class:`HandController` drives the Reflex-like hand of any body that carries its joints (the arm + hand of
+``ARM_URDF`` or the floating ``HAND_URDF``), with the measured friction-grasp setting V4 of
+``reference/grasp-physics.md``:
+
+* swivels (preshape): POSITION_CONTROL to the preshape angle, 5 N·m;
+* proximals (all three, the thumb too): POSITION_CONTROL to 2.0 rad with a 2 N·m limit and 2 rad/s, kept
+  commanded; the 2 N·m limit is what squeezes the object;
+* distals: passive — the motor is turned off (VELOCITY_CONTROL with 0.003 N·m, acting as Coulomb friction)
+  and a weak torsion spring −k·q (k = 0.05 N·m/rad) is applied by TORQUE_CONTROL before *every* step
+  (PyBullet clears joint torques after each step, so :meth:`HandController.pre_step` must run each time);
+* lateral/spinning friction, contact stiffness and damping of every hand link from :class:`PhysicsConfig`.
+
+:class:`FloatingHand` is the hand alone, held by a JOINT_FIXED constraint to the world (maxForce 300 N,
+gravity on), moved by changing the constraint's target every step. Pitfall handled here: PyBullet's base
+frame is the root link's *inertial* frame, which sits ``ADAPTER_COM`` from the adapter (flange) frame, so the
+constraint's parent pivot is −ADAPTER_COM and teleports add the offset back. Targets are given for the
+``palm`` frame (DESIGN §3: +x out of the palm, +z thumb → finger pair), world frame, m.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from scipy.spatial.transform import Rotation, Slerp
+
+from jointpnp_cli import robot
+from jointpnp_cli.config import PhysicsConfig
+from jointpnp_cli.geometry import Pose, quat_from_euler, quat_to_matrix
+from jointpnp_cli.sim.bullet import pybullet
+
+StepHook = Callable[[], None]
+
+
+@dataclass(frozen=True)
+class HandSettings:
+    """Actuation numbers (N·m, rad, rad/s, N) of the measured setting V4 (grasp-physics.md §3.2)."""
+
+    swivel_force: float = 5.0
+    close_target: float = 2.0  # rad, proximal target when closing (never reached on an object)
+    close_force: float = 2.0  # N·m per proximal joint
+    close_velocity: float = 2.0  # rad/s, proximal speed limit
+    open_target: float = 0.0  # rad: fingers flat in the palm plane
+    open_force: float = 2.0  # N·m
+    open_velocity: float = 3.0  # rad/s
+    distal_friction: float = 0.003  # N·m, the switched-off distal motor
+    distal_spring: float = 0.05  # N·m/rad, torsion spring pulling the distal back to 0
+    mount_force: float = 300.0  # N, the floating hand's fixed constraint
+
+
+def _joint_tables(client: Any, body: int) -> tuple[dict[str, int], dict[str, int]]:
+    """(joint name → index, link name → index) of ``body``; the base link is index −1."""
+    joints, links = {}, {client.getBodyInfo(body)[0].decode(): -1}
+    for j in range(client.getNumJoints(body)):
+        info = client.getJointInfo(body, j)
+        joints[info[1].decode()] = j
+        links[info[12].decode()] = j
+    return joints, links
+
+
+class HandController:
+    """Actuates the hand joints of ``body`` (see the module docstring); angles in rad, torques in N·m."""
+
+    def __init__(self, client: Any, body: int, physics: PhysicsConfig, settings: HandSettings | None = None):
+        self.client, self.body, self.physics = client, body, physics
+        self.settings = settings or HandSettings()
+        joints, links = _joint_tables(client, body)
+        self.preshape_joints = [joints[n] for n in robot.PRESHAPE_JOINTS]
+        self.proximal_joints = [joints[n] for n in robot.PROXIMAL_JOINTS]
+        self.distal_joints = [joints[n] for n in robot.DISTAL_JOINTS]
+        self.finger_links: dict[int, str] = {links[n]: n for n in (*robot.PROXIMAL_LINKS, *robot.DISTAL_LINKS)}
+        self.hand_links = [links[n] for n in robot.HAND_LINKS if n in links]
+        self.preshape = 0.0
+        self._joint_states = client.getJointStates  # bound once: BulletClient's attribute lookup is slow
+        self._motor_array = client.setJointMotorControlArray
+        self.apply_contact_settings()
+
+    def apply_contact_settings(self) -> None:
+        """Friction (lateral, spinning), contact stiffness (N/m) and damping of every hand link."""
+        ph = self.physics
+        for link in self.hand_links:
+            self.client.changeDynamics(
+                self.body,
+                link,
+                lateralFriction=ph.hand_friction,
+                spinningFriction=ph.spinning_friction,
+                rollingFriction=0.0,
+                contactStiffness=ph.contact_stiffness,
+                contactDamping=ph.contact_damping,
+            )
+
+    def reset(self, preshape: float) -> None:
+        """Teleport the hand open (proximals and distals 0, swivels at ``preshape``) and set every motor."""
+        for j in self.preshape_joints:
+            self.client.resetJointState(self.body, j, float(preshape), 0.0)
+        for j in self.proximal_joints + self.distal_joints:
+            self.client.resetJointState(self.body, j, 0.0, 0.0)
+        self.set_preshape(preshape)
+        self.open()
+        self.release_distals()
+
+    def set_preshape(self, angle: float) -> None:
+        """Command both swivels to ``angle`` ∈ [0, π/2] (0: parallel fingers, π/2: pinch)."""
+        self.preshape = float(np.clip(angle, *robot.PRESHAPE_RANGE))
+        for j in self.preshape_joints:
+            self.client.setJointMotorControl2(
+                self.body, j, pybullet.POSITION_CONTROL, targetPosition=self.preshape, force=self.settings.swivel_force
+            )
+
+    def _proximals(self, target: float, force: float, velocity: float) -> None:
+        for j in self.proximal_joints:
+            self.client.setJointMotorControl2(
+                self.body, j, pybullet.POSITION_CONTROL, targetPosition=target, force=force, maxVelocity=velocity
+            )
+
+    def close(self) -> None:
+        """Start closing: proximals to ``close_target`` with the ``close_force`` limit (stays commanded)."""
+        s = self.settings
+        self._proximals(s.close_target, s.close_force, s.close_velocity)
+
+    def open(self) -> None:
+        """Open the proximals (to ``open_target``); the distals follow by their springs."""
+        s = self.settings
+        self._proximals(s.open_target, s.open_force, s.open_velocity)
+
+    def release_distals(self) -> None:
+        """Turn the distal motors off (a tiny velocity-motor force that acts as joint friction)."""
+        for j in self.distal_joints:
+            self.client.setJointMotorControl2(
+                self.body, j, pybullet.VELOCITY_CONTROL, targetVelocity=0.0, force=self.settings.distal_friction
+            )
+
+    def pre_step(self) -> None:
+        """Apply the distal torsion springs −k·q for the next step (call before every ``stepSimulation``)."""
+        k = self.settings.distal_spring
+        forces = [-k * state[0] for state in self._joint_states(self.body, self.distal_joints)]
+        self._motor_array(self.body, self.distal_joints, pybullet.TORQUE_CONTROL, forces=forces)
+
+    def joint_positions(self) -> dict[str, np.ndarray]:
+        """Current angles (rad): ``preshape`` (2,), ``proximal`` (3,), ``distal`` (3,) (fingers 1, 2, thumb)."""
+        groups = {"preshape": self.preshape_joints, "proximal": self.proximal_joints, "distal": self.distal_joints}
+        return {k: np.array([s[0] for s in self.client.getJointStates(self.body, js)]) for k, js in groups.items()}
+
+    def finger_contacts(self, other: int) -> tuple[str, ...]:
+        """Names of the finger links (proximal and distal) now touching body ``other``, sorted.
+
+        Reads the contact points of the last ``stepSimulation``.
+        """
+        points = self.client.getContactPoints(bodyA=self.body, bodyB=other)
+        return tuple(sorted({self.finger_links[p[3]] for p in points if p[3] in self.finger_links}))
+
+    def touches(self, other: int, margin: float = 0.0) -> bool:
+        """Whether any hand link is within ``margin`` m of body ``other`` (closest points, no stepping)."""
+        return bool(self.client.getClosestPoints(bodyA=self.body, bodyB=other, distance=margin))
+
+
+# ----------------------------------------------------------------------------- motion profiles
+
+
+def min_jerk(s: np.ndarray) -> np.ndarray:
+    """Minimum-jerk time scaling 10s³ − 15s⁴ + 6s⁵ of normalised time ``s`` ∈ [0, 1] (zero end velocity)."""
+    s = np.clip(s, 0.0, 1.0)
+    return s**3 * (10.0 - 15.0 * s + 6.0 * s * s)
+
+
+def straight_line(start: Pose, goal: Pose, duration: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """Poses of a min-jerk straight-line motion (positions (N, 3), quats (N, 4)), one per step of ``dt`` s.
+
+    Position is interpolated linearly and orientation by slerp, both along the same min-jerk profile; the
+    last sample is ``goal``. ``N = max(1, round(duration / dt))``.
+    """
+    n = max(1, round(duration / dt))
+    s = min_jerk(np.arange(1, n + 1) / n)
+    pos = start.position + s[:, None] * (np.asarray(goal.position) - start.position)
+    rots = Rotation.from_quat(np.stack([start.quat, goal.quat]))
+    quats = Slerp([0.0, 1.0], rots)(s).as_quat()
+    return pos, quats
+
+
+# ----------------------------------------------------------------------------- the floating hand
+
+
+def _palm_in_adapter() -> tuple[np.ndarray, np.ndarray]:
+    """(rotation (3, 3), translation (3,)) of the palm frame in the adapter (flange) frame, from robot.py."""
+    rot_sp = quat_to_matrix(quat_from_euler(*robot.PALM_IN_SHELL_RPY))
+    trans = np.array([0.0, 0.0, robot.SHELL_IN_FLANGE_Z]) + np.asarray(robot.PALM_IN_SHELL_XYZ)
+    return rot_sp, trans
+
+
+class FloatingHand:
+    """The hand alone (``HAND_URDF``) held by a fixed constraint; targets are palm poses in the world (m).
+
+    ``hand.controller`` actuates the fingers. :meth:`step` must be used instead of ``stepSimulation`` so that
+    the constraint target and the distal springs are applied every step.
+    """
+
+    def __init__(
+        self, client: Any, physics: PhysicsConfig, palm_pose: Pose | None = None, settings: HandSettings | None = None
+    ):
+        self.client, self.dt = client, physics.time_step
+        self.settings = settings or HandSettings()
+        self._rot_pa, self._t_pa = _palm_in_adapter()
+        self._com = np.asarray(robot.ADAPTER_COM, dtype=float)
+        palm_pose = palm_pose or Pose(np.array([0.0, 0.0, 1.5]), quat_from_euler(0.0, np.pi / 2, 0.0))
+        pos, quat = self._adapter_of(palm_pose.position[None], palm_pose.quat[None])
+        base = pos[0] + quat_to_matrix(quat[0]) @ self._com
+        flags = pybullet.URDF_USE_INERTIA_FROM_FILE
+        self.body = int(client.loadURDF(str(robot.HAND_URDF), base.tolist(), quat[0].tolist(), flags=flags))
+        self.constraint = int(
+            client.createConstraint(
+                self.body, -1, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0], (-self._com).tolist(), pos[0].tolist(),
+                childFrameOrientation=quat[0].tolist(),
+            )
+        )  # fmt: skip
+        self._change, self._step_sim = client.changeConstraint, client.stepSimulation
+        self._force = self.settings.mount_force
+        self._set_target(pos[0], quat[0])
+        self.controller = HandController(client, self.body, physics, self.settings)
+        self.controller.reset(0.0)
+        self._palm_link = _joint_tables(client, self.body)[1][robot.PALM_LINK]
+        self._apply_target()
+
+    def _adapter_of(self, palm_pos: np.ndarray, palm_quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Adapter-frame poses (positions (N, 3), quats (N, 4)) that put the palm at the given world poses."""
+        rot_p = Rotation.from_quat(palm_quat).as_matrix()  # (N, 3, 3)
+        rot_a = rot_p @ self._rot_pa.T
+        pos_a = palm_pos - rot_a @ self._t_pa
+        return pos_a, Rotation.from_matrix(rot_a).as_quat()
+
+    def _set_target(self, pos: np.ndarray, quat: np.ndarray) -> None:
+        self._target = (pos, quat)
+        self._dirty = True
+
+    def _apply_target(self) -> None:
+        """Send the target to the constraint (only when it changed: PyBullet keeps it between steps)."""
+        if not self._dirty:
+            return
+        pos, quat = self._target
+        self._change(self.constraint, pos.tolist(), jointChildFrameOrientation=quat.tolist(), maxForce=self._force)
+        self._dirty = False
+
+    def reset_palm(self, palm_pose: Pose, preshape: float = 0.0) -> None:
+        """Teleport the hand (at rest, open, swivels at ``preshape``) so that its palm is at ``palm_pose``."""
+        pos, quat = self._adapter_of(palm_pose.position[None], palm_pose.quat[None])
+        base = pos[0] + quat_to_matrix(quat[0]) @ self._com
+        self.client.resetBasePositionAndOrientation(self.body, base.tolist(), quat[0].tolist())
+        self.client.resetBaseVelocity(self.body, [0, 0, 0], [0, 0, 0])
+        self.controller.reset(preshape)
+        self._set_target(pos[0], quat[0])
+        self._apply_target()
+
+    def move_palm(self, palm_pose: Pose) -> None:
+        """Set the constraint target so that the palm goes to ``palm_pose`` (takes effect on :meth:`step`)."""
+        pos, quat = self._adapter_of(palm_pose.position[None], palm_pose.quat[None])
+        self._set_target(pos[0], quat[0])
+
+    def target_palm(self) -> Pose:
+        """The palm pose the constraint is now pulling toward (world)."""
+        pos, quat = self._target
+        rot_a = quat_to_matrix(quat)
+        rot_p = rot_a @ self._rot_pa
+        return Pose(pos + rot_a @ self._t_pa, Rotation.from_matrix(rot_p).as_quat())
+
+    def palm_pose(self) -> Pose:
+        """The palm's actual pose (world), from PyBullet's link state."""
+        state = self.client.getLinkState(self.body, self._palm_link, computeForwardKinematics=True)
+        return Pose(np.array(state[4]), np.array(state[5]))
+
+    def step(self, n: int = 1, hook: StepHook | None = None) -> None:
+        """Advance ``n`` physics steps holding the current target (``hook`` runs before each step)."""
+        pre_step = self.controller.pre_step
+        for _ in range(n):
+            self._apply_target()
+            pre_step()
+            if hook is not None:
+                hook()
+            self._step_sim()
+
+    def follow(self, palm_pos: np.ndarray, palm_quat: np.ndarray, hook: StepHook | None = None) -> None:
+        """Track a palm trajectory (positions (N, 3), quats (N, 4), world), one sample per physics step."""
+        pos_a, quat_a = self._adapter_of(np.asarray(palm_pos, float), np.asarray(palm_quat, float))
+        for p, q in zip(pos_a, quat_a, strict=True):
+            self._set_target(p, q)
+            self.step(1, hook)
+
+    def move_linear(self, goal: Pose, duration: float, hook: StepHook | None = None) -> None:
+        """Min-jerk straight-line motion of the palm from the current target to ``goal`` in ``duration`` s."""
+        pos, quat = straight_line(self.target_palm(), goal, duration, self.dt)
+        self.follow(pos, quat, hook)
+
+    def seconds(self, duration: float) -> int:
+        """Number of physics steps in ``duration`` s."""
+        return max(0, round(duration / self.dt))
+
+    def remove(self) -> None:
+        """Remove the hand and its constraint from the world."""
+        self.client.removeConstraint(self.constraint)
+        self.client.removeBody(self.body)
