@@ -4,13 +4,19 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rich.console import Console
 from rich.table import Table
 
-from jointpnp_cli.config import REPO_ROOT, compose
+from jointpnp_cli.config import REPO_ROOT, Config, compose
 from jointpnp_cli.errors import InputError, Problem
-from jointpnp_cli.scene.spec import load_scene, save_scene
+from jointpnp_cli.scene.spec import SceneSpec, load_scene, save_scene
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from jointpnp_cli.perception import Observation
 
 
 def generate_scenes(
@@ -76,8 +82,10 @@ def check_scenes(paths: list[Path], physics: bool, overrides: list[str], console
         raise InputError(problems)
 
 
-def render_scene(scene_path: Path, out_png: Path | None, clouds: bool, overrides: list[str], console: Console) -> Path:
-    """`pnp render`: build the scene, optionally sense it, and draw it to a PNG."""
+def render_scene(
+    scene_path: Path, out_png: Path | None, clouds: bool, sdf: bool, overrides: list[str], console: Console
+) -> list[Path]:
+    """`pnp render`: build the scene, sense it if asked, draw it (and a slice of its SDF) to PNGs."""
     import numpy as np
 
     from jointpnp_cli.perception import sense
@@ -88,7 +96,36 @@ def render_scene(scene_path: Path, out_png: Path | None, clouds: bool, overrides
     scene = load_scene(scene_path)
     out_png = out_png or REPO_ROOT / "results" / "render" / f"{scene.name}.png"
     with World.build(scene, cfg) as world:
-        obs = sense(world, cfg, np.random.default_rng(cfg.seed)) if clouds else None
-        path = draw(world, cfg, out_png, clouds=obs)
-    console.print(f"wrote {path}")
-    return path
+        obs = sense(world, cfg, np.random.default_rng(cfg.seed)) if clouds or sdf else None
+        paths = [draw(world, cfg, out_png, clouds=obs if clouds else None)]
+    if obs is not None and sdf:
+        paths.append(_sdf_slice(scene, obs, cfg, out_png.with_name(out_png.stem + "_sdf.png")))
+    for path in paths:
+        console.print(f"wrote {path}")
+    return paths
+
+
+def _sdf_slice(scene: SceneSpec, obs: Observation, cfg: Config, out: Path) -> Path:
+    """The scene SDF's slice through the pick object's centre, with the hand points of a side grasp."""
+    from jointpnp_cli.hand_geometry import hand_points
+    from jointpnp_cli.scene_sdf import TablePlane, observed_scene_sdf
+    from jointpnp_cli.sdf_viz import save_sdf_slice_png
+
+    scene_sdf = observed_scene_sdf(obs, [TablePlane.from_spec(t) for t in scene.tables], cfg)
+    palm = side_grasp_palm(obs.object_frame.pose.position, obs.object_frame.dims)
+    points = hand_points(0.0).double().numpy() @ palm[:3, :3].T + palm[:3, 3]
+    z = float(obs.object_frame.pose.position[2])
+    title = f"{scene.name}: SDF slice at z = {z:.3f} m, hand points (side grasp)"
+    return save_sdf_slice_png(scene_sdf, out, z=z, hand_points_world=points, title=title)
+
+
+def side_grasp_palm(center: np.ndarray, dims: np.ndarray, gap: float = 0.02) -> np.ndarray:
+    """(4, 4) world pose of a palm facing the object from the robot's side, thumb-finger axis horizontal."""
+    import numpy as np
+
+    approach = np.array([center[0], center[1], 0.0]) / max(float(np.hypot(center[0], center[1])), 1e-9)
+    y_axis = np.array([0.0, 0.0, 1.0])
+    palm = np.eye(4)
+    palm[:3, :3] = np.column_stack([approach, y_axis, np.cross(approach, y_axis)])
+    palm[:3, 3] = center - approach * (float(np.max(dims[:2])) / 2 + gap)
+    return palm

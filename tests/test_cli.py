@@ -67,3 +67,11 @@ def test_render_missing_scene_exits_2(tmp_path: Path) -> None:
 def test_scenes_generate_rejects_unknown_suite(tmp_path: Path) -> None:
     result = runner.invoke(app, ["scenes", "generate", "--suite", "bogus", "--out", str(tmp_path)])
     assert result.exit_code == 2 and "--suite" in result.output
+
+
+@pytest.mark.sim
+def test_render_with_clouds_and_sdf_writes_both_pictures(tmp_path: Path) -> None:
+    out = tmp_path / "quick.png"
+    result = runner.invoke(app, ["render", str(QUICKSTART), "--clouds", "--sdf", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert out.stat().st_size > 20_000 and (tmp_path / "quick_sdf.png").stat().st_size > 20_000
