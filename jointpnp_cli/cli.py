@@ -113,13 +113,18 @@ def render(
     scene: Annotated[Path, typer.Argument(help="Scene YAML file")],
     out_png: OutPng = None,
     clouds: Annotated[bool, typer.Option(help="Draw the sensed point clouds over the render")] = False,
+    sdf: Annotated[bool, typer.Option(help="Also write <out>_sdf.png: a slice of the sensed scene's SDF")] = False,
     overrides: Overrides = None,
 ) -> None:
-    """Render a scene with the robot (and, with --clouds, the sensed points) to a PNG."""
+    """Render a scene with the robot (and, with --clouds, the sensed points) to a PNG.
+
+    With --sdf, also a horizontal slice of the signed distance field built from the sensed clouds, at the
+    pick object's mid-height, with the hand's collision points drawn for a side grasp of the pick object.
+    """
     from jointpnp_cli import commands
 
     quiet_pybullet()
-    commands.render_scene(scene, out_png, clouds, overrides or [], out)
+    commands.render_scene(scene, out_png, clouds, sdf, overrides or [], out)
 
 
 def main() -> None:
