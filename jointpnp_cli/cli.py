@@ -127,6 +127,27 @@ def render(
     commands.render_scene(scene, out_png, clouds, sdf, overrides or [], out)
 
 
+# ----------------------------------------------------------------------------- grasp model
+
+
+@app.command("train-grasp")
+@handles_input_errors
+def train_grasp(
+    quick: Annotated[bool, typer.Option("--quick", help="Tiny model, data and schedules (tests; ~1 min)")] = False,
+    out_dir: Annotated[
+        Path | None, typer.Option("--out", help="Folder for grasp_voxel.pt and .json (default: checkpoints/)")
+    ] = None,
+    workers: Annotated[int | None, typer.Option(help="Data-generation processes (default: grasp.data.workers)")] = None,
+    skip_data: Annotated[bool, typer.Option("--skip-data", help="Reuse the existing grasp data only")] = False,
+    overrides: Overrides = None,
+) -> None:
+    """Simulate grasps, train the voxel grasp classifier and MDN prior, evaluate them, write the checkpoint."""
+    from jointpnp_cli import commands
+
+    quiet_pybullet()
+    commands.train_grasp(out_dir, quick, workers, skip_data, overrides or [], out)
+
+
 def main() -> None:
     app()
 

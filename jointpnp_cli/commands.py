@@ -129,3 +129,12 @@ def side_grasp_palm(center: np.ndarray, dims: np.ndarray, gap: float = 0.02) -> 
     palm[:3, :3] = np.column_stack([approach, y_axis, np.cross(approach, y_axis)])
     palm[:3, 3] = center - approach * (float(np.max(dims[:2])) / 2 + gap)
     return palm
+
+
+def train_grasp(
+    out_dir: Path | None, quick: bool, workers: int | None, skip_data: bool, overrides: list[str], console: Console
+) -> dict:
+    """`pnp train-grasp`: simulate grasps, train and check the grasp model (see :mod:`jointpnp_cli.grasp.command`)."""
+    from jointpnp_cli.grasp.command import train_grasp as run
+
+    return run(out_dir, quick, workers, skip_data, overrides, console)

@@ -190,8 +190,8 @@ class GraspTrainConfig:
 
     seed: int = 0
     threads: int = 0  # torch CPU threads (0: torch's default); 1 is far faster while other jobs load the cores
-    epochs: int = 40  # classifier epochs (one epoch: every training view once, all its grasps)
-    lr: float = 1.0e-3
+    epochs: int = 60  # classifier epochs (one epoch: every training view once, all its grasps)
+    lr: float = 2.0e-3
     lr_decay_at: list[float] = field(default_factory=lambda: [0.6, 0.85])  # fractions of epochs: lr × 0.1
     weight_decay: float = 1.0e-4
     views_per_batch: int = 8  # each view is encoded once per step for all of its grasps
@@ -223,7 +223,7 @@ class GraspDataConfig:
     test_urdfs: int = 3  # plus test_suite_urdfs of the suites' clutter blobs and the suites' pick built-ins
     test_suite_urdfs: int = 2
     poses: int = 6  # resting poses per training object
-    eval_poses: int = 5  # resting poses per validation / test object
+    eval_poses: int = 2  # resting poses per validation / test object
     grasps_per_pose: int = 24  # one shard per (object, pose) holds this many trials
     workers: int = 2
     solver_iterations: int = 100  # while generating; pilot: same labels as 150 (64 vs 65 %), 50 gives 56 %
@@ -293,7 +293,56 @@ class SolverConfig:
 
 @dataclass
 class PlanningConfig:
-    solver: SolverConfig = field(default_factory=SolverConfig)
+    """The pick-and-place problem, its initialisation and the methods (``planning/``); m, rad, s.
+
+    Cost = w_grasp·(−log F − grasp.model.w_prior·log MDN) + w_place·α·H (+ w_joint_reg·‖q_place − q_grasp‖²).
+    Clearances are signed distances to the sensed scene (soft-min over points, temperature ``temperature``).
+    """
+
+    # The pick-and-place problem's scale: constraints in m (violations ~1e-2) against costs ~1, so the penalty
+    # starts at 1e3 (at 10 the first outer iterations trade clearance for grasp cost); the outer loop stops once
+    # feasible and f moves < 1e-3 (SDF-based gradients make the last digits jitter); inner solves stop at 50 steps
+    # or a relative merit change < 1e-6 (1e-12 doubled the evaluations for the same optima, benchmarks/perf_plan.py).
+    solver: SolverConfig = field(
+        default_factory=lambda: SolverConfig(
+            mu0=1.0e3, ftol=1.0e-3, xtol=1.0e-3, inner_iters=50, inner_gtol=1.0e-5, inner_ftol=1.0e-6
+        )
+    )
+    method: str = "joint"  # joint | sequential | sampling (`pnp plan --method` overrides)
+    w_grasp: float = 1.0  # weight of the grasp cost −log F − w_prior·log MDN
+    w_place: float = 10.0  # weight of the placement cost α·H (H in m² for target: ½‖Δxy‖²)
+    w_joint_reg: float = 0.0  # ‖q_place − q_grasp‖² (rad²); the authors' regulariser is off too
+    object_clearance: float = 0.015  # carried object vs the place scene
+    hand_clearance: float = 0.025  # hand + wrist spheres at place vs the place scene
+    palm_clearance: float = 0.02  # palm shell + wrist spheres at grasp vs the pick object
+    finger_clearance: float = 0.0  # finger sweeps at grasp vs the pick object (not inside it)
+    clutter_clearance: float = 0.01  # hand at grasp vs other objects near the pick object (when there are any)
+    table_clearance: float = 0.01  # palm shell and wrist spheres above every table top, at grasp and at place
+    finger_table_clearance: float = -0.02  # finger sweeps vs the table (the sweep over-reaches the real fingers)
+    rest_band: float = 0.02  # object centre height at place: rest height … rest height + rest_band
+    upright_tol_deg: float = 2.0  # SE(2) tasks: object z axis within this of world z
+    temperature: float = 0.003  # soft-min temperature over points (m)
+    joint_margin: float = 0.05  # rad: joint bounds are the limits shrunk by this
+    object_points: int = 160  # carried-object points (surface of the pick object's SDF), at most
+    object_spacing: float = 0.015  # their spacing
+    palm_spacing: float = 0.03  # hand sampling for the constraints: palm face, shell, finger sweeps
+    shell_spacing: float = 0.04
+    finger_spacing: float = 0.02
+    grasp_samples: int = 64  # MDN draws per initialisation round (palms inside the object box rejected)
+    n_inits: int = 6  # initialisations solved (joint: grasp × best place; sequential: per stage)
+    place_candidates: int = 24  # ranked free cells IK-checked per grasp
+    yaws: int = 8  # yaws of the place prior (evenly spaced over 2π)
+    prior_cell: float = 0.01  # place-prior grid cell (m)
+    prior_height: float = 0.5  # height band of the place occupancy above the table (m)
+    prior_free_sd: float = 0.01  # a cell is occupied where the scene SDF is below this in its band
+    prior_separation: float = 0.03  # ranked candidates closer than this (same yaw) are merged
+    ik_seeds: int = 6
+    sampling_n: int = 450  # sampling: (grasp, place) pairs
+    sampling_grasps: int = 30  # … from this many IK-feasible grasps (the rest are place candidates per grasp)
+    sampling_refine: int = 3  # best pairs refined (q_place only, grasp fixed)
+    sampling_trust: float = 0.15  # rad: refinement stays within q_place ± this
+    seed_offset: int = 0  # added to the run seed for the planner's random draws
+    threads: int = 1  # torch CPU threads while planning (0: torch's default); tiny batches: 1 is fastest
 
 
 @dataclass
@@ -406,6 +455,8 @@ def check(cfg: Config) -> list[Problem]:
         problems.append(Problem(src, "robot.home", "7 finite joint angles (rad)", str(cfg.robot.home)))
     problems += _check_sdf(cfg.sdf)
     problems += _check_solver(cfg.planning.solver)
+    problems += _check_planning(cfg.planning)
+    problems += _check_grasp_model(cfg.grasp.model, cfg.grasp.train)
     if not _valid_device(cfg.device):
         problems.append(Problem(src, "device", "auto, cpu, cuda or cuda:N", cfg.device))
     return problems
@@ -423,6 +474,39 @@ def _check_sdf(sdf: SDFConfig) -> list[Problem]:
         out.append(Problem(src, "sdf.close_voxels", "≥ 0 (voxels)", str(sdf.close_voxels)))
     if not _valid_device(sdf.device):
         out.append(Problem(src, "sdf.device", "auto, cpu, cuda or cuda:N", sdf.device))
+    return out
+
+
+def _check_grasp_model(m: GraspModelConfig, t: GraspTrainConfig) -> list[Problem]:
+    src, out = "config", []
+    if not m.channels or len(m.channels) > 5 or min(m.channels) < 1:
+        out.append(Problem(src, "grasp.model.channels", "1 to 5 positive conv widths", str(m.channels)))
+    if m.components < 1:
+        out.append(Problem(src, "grasp.model.components", "≥ 1", str(m.components)))
+    if m.w_prior < 0:
+        out.append(Problem(src, "grasp.model.w_prior", "≥ 0", str(m.w_prior)))
+    if t.class_weight not in ("balanced", "none"):
+        out.append(Problem(src, "grasp.train.class_weight", "one of balanced, none", t.class_weight))
+    if t.views_per_batch < 1 or t.prior_batch < 1:
+        out.append(Problem(src, "grasp.train.views_per_batch", "≥ 1 (and prior_batch ≥ 1)", str(t.views_per_batch)))
+    return out
+
+
+PLANNING_METHODS = ("joint", "sequential", "sampling")
+
+
+def _check_planning(pl: PlanningConfig) -> list[Problem]:
+    key, out = "planning.", []
+    if pl.method not in PLANNING_METHODS:
+        out.append(Problem("config", key + "method", "one of " + ", ".join(PLANNING_METHODS), pl.method))
+    counts = ("object_points", "grasp_samples", "n_inits", "place_candidates", "yaws", "ik_seeds", "sampling_n")
+    lengths = ("temperature", "prior_cell", "prior_height", "object_spacing", "palm_spacing", "finger_spacing")
+    for name in (*counts, "sampling_grasps", "sampling_refine", *lengths, "shell_spacing"):
+        if getattr(pl, name) <= 0:
+            out.append(Problem("config", key + name, "a positive number", str(getattr(pl, name))))
+    for name in ("w_grasp", "w_place", "w_joint_reg", "rest_band", "upright_tol_deg", "joint_margin"):
+        if getattr(pl, name) < 0:
+            out.append(Problem("config", key + name, "≥ 0", str(getattr(pl, name))))
     return out
 
 
