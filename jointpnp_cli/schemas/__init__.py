@@ -1,0 +1,1 @@
+"""Dataclass schemas of the config groups; :mod:`jointpnp_cli.config` composes and checks them."""

@@ -1,0 +1,88 @@
+"""Sensing, pictures, physics, perception, SDF and robot settings (schemas for ``jointpnp_cli.config``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass
+class CameraConfig:
+    """Fixed depth cameras used for sensing (the `cameras: default` of a scene)."""
+
+    width: int = 320
+    height: int = 240
+    fov_deg: float = 55.0
+    near: float = 0.05
+    far: float = 4.0
+    depth_noise_std: float = 0.0  # m, Gaussian noise on metric depth
+    per_table: int = 3  # default cameras around each table
+    distance: float = 0.9  # m, horizontal distance of a default camera from its table's centre
+    height_above: float = 0.75  # m, camera height above the table top
+    arc_deg: float = 120.0  # default cameras of a table: azimuth arc, centred on the side away from the robot
+    renderer: str = "tiny"  # tiny | opengl (EGL, headless)
+
+
+@dataclass
+class RenderConfig:
+    """Pictures for people (`pnp render`)."""
+
+    width: int = 960
+    height: int = 720
+    fov_deg: float = 50.0
+    eye: list[float] = field(default_factory=lambda: [1.9, -1.35, 1.55])
+    target: list[float] = field(default_factory=lambda: [0.5, 0.0, 0.1])
+    point_size: float = 1.5
+
+
+@dataclass
+class PhysicsConfig:
+    """PyBullet settings; defaults are the measured friction-grasp setting V4 of grasp-physics.md."""
+
+    time_step: float = 1.0 / 240.0
+    solver_iterations: int = 150
+    gravity: float = -9.81
+    object_friction: float = 1.5
+    hand_friction: float = 1.5
+    spinning_friction: float = 0.005
+    contact_stiffness: float = 3.0e4
+    contact_damping: float = 100.0
+    table_friction: float = 0.5
+    settle_s: float = 1.0  # simulated seconds to let a new scene come to rest
+    rest_speed: float = 0.01  # m/s: below this an object counts as at rest
+
+
+@dataclass
+class SimConfig:
+    camera: CameraConfig = field(default_factory=CameraConfig)
+    render: RenderConfig = field(default_factory=RenderConfig)
+    physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+
+
+@dataclass
+class PerceptionConfig:
+    voxel_dim: int = 32  # voxels per side of the grasp grid
+    voxel_fill: int = 26  # the object's largest dimension spans this many voxels
+    downsample: float = 0.003  # m, voxel size for cloud down-sampling (0: off)
+    min_points: int = 30  # fewer points than this on the pick object is a sensing failure
+    frame_yaw: str = "min_area"  # object-frame yaw: min_area (footprint rectangle, |yaw| ≤ π/4) | world (0)
+    outlier_std_ratio: float = 0.0  # > 0: open3d statistical outlier removal with this std ratio (0: off)
+
+
+@dataclass
+class SDFConfig:
+    """Discrete truncated SDF of the sensed scene, one grid per object in its own frame (``sdf.py``)."""
+
+    resolution: float = 0.004  # m, voxel edge
+    truncation: float = 0.15  # m, |sdf| is clipped here
+    method: str = "brushfire"  # brushfire (torch, exact Euclidean inside the band) | edt (scipy, exact)
+    padding: float = 0.15  # m of free margin around an object's occupied box (< truncation caps the band)
+    fill_unseen: bool = True  # extrude the visible surface straight down to the supporting table
+    close_voxels: int = 1  # morphological closing of the occupancy, radius in voxels (0: off)
+    clip_at_table: bool = True  # the grid stops 2 voxels under the table top (the table plane covers below)
+    device: str = "auto"  # auto | cpu | cuda | cuda:N
+
+
+@dataclass
+class RobotConfig:
+    home: list[float] = field(default_factory=lambda: [0.0, 0.35, 0.0, -1.4, 0.0, 1.1, 0.0])
+    stow_offset: list[float] = field(default_factory=lambda: [0.0, 0.0, -5.0])  # moved here while sensing
