@@ -148,6 +148,34 @@ def train_grasp(
     commands.train_grasp(out_dir, quick, workers, skip_data, overrides or [], out)
 
 
+# ----------------------------------------------------------------------------- planning
+
+
+@app.command("plan")
+@handles_input_errors
+def plan(
+    scene: Annotated[Path, typer.Argument(help="Scene YAML file")],
+    method: Annotated[
+        str | None, typer.Option(help="joint, sequential or sampling (default: planning.method)")
+    ] = None,
+    execute: Annotated[bool, typer.Option(help="Execute the plan in PyBullet after planning")] = True,
+    out_dir: Annotated[
+        Path | None, typer.Option("--out", help="Folder for plan.json and the renders (default: results/plan/...)")
+    ] = None,
+    overrides: Overrides = None,
+) -> None:
+    """Plan one pick and place (sense, SDF, grasp model, the method's optimisation); write plan.json and renders.
+
+    Exit 0 with a feasible plan, 1 when the method found none (the reason is printed), 2 on bad input.
+    """
+    from jointpnp_cli import commands
+
+    quiet_pybullet()
+    code = commands.plan(scene, method, execute, out_dir, overrides or [], out)
+    if code:
+        raise typer.Exit(code)
+
+
 def main() -> None:
     app()
 

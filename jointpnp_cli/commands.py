@@ -131,6 +131,35 @@ def side_grasp_palm(center: np.ndarray, dims: np.ndarray, gap: float = 0.02) -> 
     return palm
 
 
+def plan(
+    scene_path: Path, method: str | None, execute: bool, out_dir: Path | None, overrides: list[str], console: Console
+) -> int:
+    """`pnp plan`: plan one scene, print the summary, write the files; returns the exit code (0 feasible, 1 not)."""
+    from jointpnp_cli.perception import SensingError
+    from jointpnp_cli.planning.methods import get_method
+    from jointpnp_cli.planning.plan import default_out_dir, print_summary, run_plan
+
+    cfg = compose(overrides)
+    scene = load_scene(scene_path)
+    name = method or cfg.planning.method
+    get_method(name)
+    folder = out_dir or default_out_dir(scene)
+    try:
+        result, paths = run_plan(scene, name, cfg, folder)
+    except SensingError as exc:
+        console.print(f"[bold red]no plan[/]: sensing failed: {exc}", highlight=False)
+        return 1
+    print_summary(result, console)
+    if execute:
+        console.print("[yellow]note:[/] execution in PyBullet is not available yet; planned only (--no-execute)")
+    for path in paths:
+        console.print(f"wrote {path}")
+    if not result.feasible:
+        console.print(f"[bold red]no feasible plan[/] ({result.status}): {result.reason}", highlight=False)
+        return 1
+    return 0
+
+
 def train_grasp(
     out_dir: Path | None, quick: bool, workers: int | None, skip_data: bool, overrides: list[str], console: Console
 ) -> dict:

@@ -133,7 +133,7 @@ def test_inference_improves_the_cost_and_respects_bounds(tiny: tuple[ViewData, V
     code = model.double().condition(val.voxels[:1], val.dims[:1].double())
     with torch.no_grad():
         start_cost = model.cost(code, torch.as_tensor(out.initial, dtype=torch.float64)).numpy()
-    assert np.all(out.costs <= start_cost + 1e-6)
+    assert out.costs.sum() < start_cost.sum() and out.costs[0] <= start_cost.min() + 1e-6
     assert out.best.preshape == pytest.approx(out.grasps[0, 6])
 
 

@@ -98,19 +98,29 @@ def around(x0: np.ndarray, bounds: Bounds, trust_region: tuple[float, float] | N
 
 
 def refine(
-    model: GraspModel, code: ObjectCode, x0: np.ndarray, bounds: Bounds, maxiter: int, w_prior: float | None = None
-) -> tuple[np.ndarray, float, int]:
-    """One L-BFGS-B solve from ``x0`` (7,); returns (grasp (7,), cost, iterations)."""
+    model: GraspModel,
+    code: ObjectCode,
+    x0: np.ndarray,
+    bounds: list[Bounds],
+    maxiter: int,
+    w_prior: float | None = None,
+) -> tuple[np.ndarray, int]:
+    """One L-BFGS-B solve of the summed cost of the grasps ``x0`` (n, 7) (the costs are independent, so the
+    sum's minimiser is every grasp's), ``bounds`` per grasp; returns (grasps (n, 7), iterations)."""
     dtype, device = code.features.dtype, code.features.device
+    n = x0.shape[0]
 
     def fun(x: np.ndarray) -> tuple[float, np.ndarray]:
-        g = torch.tensor(x[None], dtype=dtype, device=device, requires_grad=True)
+        g = torch.tensor(x.reshape(n, -1), dtype=dtype, device=device, requires_grad=True)
         cost = model.cost(code, g, w_prior).sum()
         (grad,) = torch.autograd.grad(cost, g)
-        return float(cost.detach()), grad[0].double().cpu().numpy()
+        return float(cost.detach()), grad.double().cpu().numpy().ravel()
 
-    res = minimize(fun, np.asarray(x0, float), jac=True, method="L-BFGS-B", bounds=bounds, options={"maxiter": maxiter})
-    return np.asarray(res.x), float(res.fun), int(res.nit)
+    flat = [b for per_grasp in bounds for b in per_grasp]
+    res = minimize(
+        fun, np.asarray(x0, float).ravel(), jac=True, method="L-BFGS-B", bounds=flat, options={"maxiter": maxiter}
+    )
+    return np.asarray(res.x).reshape(n, -1), int(res.nit)
 
 
 def infer_grasps(
@@ -124,11 +134,13 @@ def infer_grasps(
     table_z: float | None = None,
     trust_region: tuple[float, float] | None = None,
     double: bool = True,
+    batched: bool = True,
 ) -> InferredGrasps:
     """Grasps for one object view: voxels (32, 32, 32), dims (3,) m; ``table_z`` the table top in the object
     frame (m) if known; ``trust_region`` (m, rad): keep each palm within that box around its MDN sample (Lu et
     al.'s "constraint" bounds, e.g. (0.05, 0.05π)). ``double``: optimise a float64 copy of the model (cleaner
-    L-BFGS-B line searches)."""
+    L-BFGS-B line searches). ``batched``: one L-BFGS-B run on all samples stacked (one torch pass per step;
+    much faster), else one run per sample."""
     start = time.perf_counter()
     net = copy.deepcopy(model).double().eval() if double else model.eval()
     for p in net.parameters():
@@ -140,13 +152,18 @@ def infer_grasps(
         code = net.condition(vox, dim_t)
     bounds = grasp_bounds(dims, table_z=table_z)
     init = sample_initial(code, dims, n_samples, bounds, generator).cpu().numpy()
-    solved = [refine(net, code, x0, around(x0, bounds, trust_region), maxiter, w_prior) for x0 in init]
-    grasps = np.stack([s[0] for s in solved])
+    per_grasp = [around(x0, bounds, trust_region) for x0 in init]
+    if batched:
+        grasps, nit = refine(net, code, init, per_grasp, maxiter, w_prior)
+        iterations = np.full(len(init), nit)
+    else:
+        solved = [refine(net, code, init[i : i + 1], per_grasp[i : i + 1], maxiter, w_prior) for i in range(len(init))]
+        grasps, iterations = np.concatenate([s[0] for s in solved]), np.array([s[1] for s in solved])
     with torch.no_grad():
         g = torch.as_tensor(grasps, dtype=dtype, device=net.device)
         log_f = net.log_prob_success(code, g).cpu().numpy()
         log_p = net.log_prior(code, g).cpu().numpy()
-    costs = np.array([s[1] for s in solved])
+        costs = net.cost(code, g, w_prior).cpu().numpy()
     order = np.argsort(costs, kind="stable")
     return InferredGrasps(
         grasps[order],
@@ -154,6 +171,6 @@ def infer_grasps(
         np.exp(log_f[order]),
         log_p[order],
         init[order],
-        np.array([s[2] for s in solved])[order],
+        iterations[order],
         time.perf_counter() - start,
     )

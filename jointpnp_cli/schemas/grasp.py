@@ -66,7 +66,7 @@ class GraspTrainConfig:
     prior_batch: int = 256
     check_views: int = 60  # physics check: held-out object poses, one optimised + one heuristic grasp each
     check_samples: int = 16  # MDN samples refined by L-BFGS-B per pose
-    check_maxiter: int = 60  # L-BFGS-B iterations per sample
+    check_maxiter: int = 100  # L-BFGS-B iterations (all samples of a pose in one batched solve)
     quick: GraspQuickConfig = field(default_factory=GraspQuickConfig)
 
 

@@ -1,0 +1,398 @@
+"""The pick-and-place problem (paper Eq. 5, DESIGN §6) as named, batched, differentiable torch terms.
+
+Decision vector ``x = [q_place (7) | q_grasp (7) | preshape (1)]`` (rad). The palm at grasp is ``FK(q_grasp)``;
+the grasp θ_g is the palm in the *object frame* at pick, ``ᵒT_g = T_obj⁻¹·FK(q_grasp)``, with the preshape; the
+rigid grasp carries the object to ``T_place = FK(q_place)·(ᵒT_g)⁻¹`` (the coupling). World frame, m, rad.
+
+Cost (``cost_terms``, each ``(B,)``): ``grasp_success = −w_G·log F(θ_g)``, ``grasp_prior = −w_G·w_prior·log
+p_MDN(θ_g)`` (chart-independent and faded at the Euler gimbal: :meth:`GraspScorer.faded_log_prior`),
+``placement = w_P·α·H(T_place)`` (+ ``joint_reg = w_r‖q_place − q_grasp‖²`` when w_r > 0).
+Constraints (``constraint_terms``, g ≤ 0, each ``(B, m)``), clearances as a soft-min over points of
+``sd(p) − r_p − margin_p`` (``smooth.softmin``, so every point near a surface gets gradient):
+
+* at grasp: ``grasp_palm`` (palm shell + wrist spheres ≥ palm_clearance from the pick object),
+  ``grasp_fingers`` (finger sweeps not inside it), ``grasp_table`` (hand above every table top),
+  ``grasp_clutter`` (hand vs the other objects, when any stand on the pick table);
+* at place: ``place_region`` (the footprint's corners inside the region), ``place_height`` (centre at the rest
+  height … + rest_band over the place table), ``place_upright`` (SE(2): object z within upright_tol of world z),
+  ``place_object`` (the carried object's points ≥ object_clearance from the place scene), ``place_hand`` (hand +
+  wrist spheres ≥ hand_clearance), ``place_table``.
+
+Joint limits are the L-BFGS-B bounds. Stages: ``joint`` (all of x), ``grasp`` (x = [q_grasp, preshape]: grasp
+terms only), ``place`` (x = q_place with the grasp fixed: place terms only). Rows of x are independent.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from enum import StrEnum
+from typing import Protocol
+
+import numpy as np
+import torch
+from torch import Tensor
+
+from jointpnp_cli.config import PlanningConfig
+from jointpnp_cli.geometry import transform_points_t
+from jointpnp_cli.grasp.mdn import Mixture
+from jointpnp_cli.grasp.model import GraspModel, ObjectCode
+from jointpnp_cli.hand_geometry import FINGER_1, PALM, HandGeometry, hand_labels, hand_points
+from jointpnp_cli.kinematics import ArmKinematics
+from jointpnp_cli.planning.costs import PlacementTask, task_cost
+from jointpnp_cli.planning.smooth import softmin
+from jointpnp_cli.robot import ARM_LOWER, ARM_UPPER, PRESHAPE_RANGE
+from jointpnp_cli.scene_sdf import TablePlane
+
+Terms = dict[str, Tensor]
+N_ARM, N_X = 7, 15
+TWO_PI = 2.0 * math.pi
+GIMBAL_FADE = 0.05  # cos(pitch) scale under which the MDN prior fades (see GraspScorer.faded_log_prior)
+
+
+class Stage(StrEnum):
+    """Which variables are free: all, the grasp alone, or the placement with the grasp fixed."""
+
+    JOINT = "joint"
+    GRASP = "grasp"
+    PLACE = "place"
+
+
+class Field(Protocol):
+    """A signed distance field: ``query(points (..., 3), temperature) -> (value (...), gradient (..., 3))``."""
+
+    def query(self, points: Tensor, temperature: float | None = None) -> tuple[Tensor, Tensor]: ...
+
+
+class TablesField:
+    """The union of table tops as one :class:`Field`: per table the signed distance of the prism under its top
+    (as :class:`~jointpnp_cli.scene_sdf.TablePlane`), all tables in one batched expression; the union is the min
+    (or the soft-min with a temperature). The returned gradient is zeros (autograd gives the true one)."""
+
+    def __init__(self, tables: Sequence[TablePlane], like: Tensor) -> None:
+        self.centre = like.new_tensor([t.center for t in tables])  # (T, 2)
+        self.half = like.new_tensor([t.size for t in tables]) / 2
+        self.top = like.new_tensor([t.top_z for t in tables])  # (T,)
+
+    def query(self, points: Tensor, temperature: float | None = None) -> tuple[Tensor, Tensor]:
+        flat = points.reshape(1, -1, 3)
+        lateral = (flat[..., :2] - self.centre[:, None]).abs() - self.half[:, None]
+        q = torch.cat([lateral, flat[..., 2:] - self.top[:, None, None]], dim=-1)  # (T, N, 3)
+        inner = q.amax(-1)
+        outside = q.clamp_min(0.0).square().sum(-1).clamp_min(1e-18).sqrt()
+        values = torch.where(inner > 0, outside, inner)
+        value = values.amin(0) if temperature is None else softmin(values, temperature, dim=0)
+        return value.reshape(points.shape[:-1]), torch.zeros_like(points)
+
+
+@dataclass(frozen=True, eq=False)
+class PlanScene:
+    """What the problem knows of the scene (sensed, except the tables and the task). Tensors float64, one device.
+
+    ``object_pose`` (4, 4) world ← object frame at pick (upright, DESIGN §3); ``object_dims`` its box (dx, dy, dz);
+    ``object_points`` (M, 3) surface points of the pick object in its frame; ``rest_height``: the frame origin's
+    height over its support at pick (m); ``pick_field``: SDF of the pick object (world); ``env_field``: SDF of
+    every other sensed object (world; None: none); ``tables``; ``region`` (x_min, x_max, y_min, y_max) and
+    ``place_top`` (z) of the placement surface; ``clutter_at_pick``: other objects stand on the pick table.
+    """
+
+    object_pose: Tensor
+    object_dims: tuple[float, float, float]
+    object_points: Tensor
+    rest_height: float
+    pick_field: Field
+    env_field: Field | None
+    tables: tuple[TablePlane, ...]
+    region: tuple[float, float, float, float]
+    place_top: float
+    clutter_at_pick: bool
+    task: PlacementTask
+
+
+class GraspScorer:
+    """log F and the MDN log prior of 7-D grasps for one object view, the view's code computed once (float64)."""
+
+    def __init__(self, model: GraspModel, code: ObjectCode, w_prior: float) -> None:
+        self.model, self.code, self.w_prior = model, code, float(w_prior)
+        mix = code.mixture
+        turns = torch.arange(-2, 3, dtype=mix.means.dtype, device=mix.means.device) * TWO_PI
+        images = torch.zeros(len(turns) ** 2, 7, dtype=mix.means.dtype, device=mix.means.device)
+        images[:, 3], images[:, 5] = turns.repeat_interleave(len(turns)), turns.repeat(len(turns))
+        self._images = images  # (25, 7): 2π turns of roll and yaw
+        self._inv_tril = torch.linalg.inv(mix.scale_tril[0]).detach()  # (K, 7, 7)
+        self._log_norm = (
+            mix.log_weights[0]
+            - mix.scale_tril[0].diagonal(dim1=-2, dim2=-1).log().sum(-1)
+            - 0.5 * mix.means.shape[-1] * math.log(TWO_PI)
+        ).detach() - mix.norm.log_det()
+
+    @staticmethod
+    def prepare(
+        model: GraspModel, voxels: np.ndarray, dims: Sequence[float] | np.ndarray, w_prior: float, device: torch.device
+    ) -> GraspScorer:
+        """A float64 copy of ``model`` on ``device``, conditioned on ``voxels`` (32, 32, 32) and ``dims`` (3,) m."""
+        net = copy.deepcopy(model).to(device=device, dtype=torch.float64).eval()
+        for p in net.parameters():
+            p.requires_grad_(False)
+        vox = torch.as_tensor(np.asarray(voxels)[None], device=device)
+        with torch.no_grad():
+            code = net.condition(vox, torch.as_tensor([list(dims)], dtype=torch.float64, device=device))
+        return GraspScorer(net, code, w_prior)
+
+    @property
+    def mixture(self) -> Mixture:
+        return self.code.mixture
+
+    def log_success(self, grasps: Tensor) -> Tensor:
+        """log F ``(N,)`` of grasps ``(N, 7)``."""
+        return self.model.log_prob_success(self.code, grasps)
+
+    def log_prior(self, grasps: Tensor) -> Tensor:
+        """log p_MDN ``(N,)`` made independent of the Euler chart: the MDN reads raw (roll, pitch, yaw), a chart with
+        a seam at ±π and a second representation of every rotation, (roll + π, π − pitch, yaw + π). Summed over
+        both representations and the 2π images of roll and yaw (k = −2 … 2), the density is smooth across the
+        seams (a plain wrap would jump there and stall L-BFGS-B line searches); only the gimbal (pitch = ±π/2,
+        a palm straight down) stays singular, as in any Euler chart."""
+        flipped = grasps + grasps.new_tensor([0.0, 0.0, 0.0, math.pi, 0.0, math.pi, 0.0])
+        flipped = torch.cat([flipped[:, :4], math.pi - grasps[:, 4:5], flipped[:, 5:]], dim=1)
+        pts = torch.stack([grasps, flipped], 1)[:, :, None, :] + self._images.to(grasps)  # (N, 2, I, 7)
+        u = self.mixture.norm.normalize(pts.reshape(len(grasps), -1, 7))  # (N, M, 7)
+        diff = u[:, :, None, :] - self.mixture.means[0].to(grasps)  # (N, M, K, 7)
+        z = torch.einsum("kij,nmkj->nmki", self._inv_tril.to(grasps), diff)
+        log_n = self._log_norm.to(grasps) - 0.5 * z.square().sum(-1)  # (N, M, K)
+        return torch.logsumexp(log_n.reshape(len(grasps), -1), dim=-1)
+
+    def faded_log_prior(self, grasps: Tensor) -> Tensor:
+        """``s·log p_MDN`` with ``s = cos²p / (cos²p + c²)`` (c = GIMBAL_FADE): near the gimbal (pitch p → ±π/2)
+        d(roll, yaw)/dR grows like 1/cos p, and so would the prior's gradient; faded there, the term stays smooth
+        (s ≥ 0.9 once the palm is 8.5° off vertical; F, which reads the rotation matrix, is unaffected)."""
+        c2 = torch.cos(grasps[:, 4]).square()
+        return c2 / (c2 + GIMBAL_FADE**2) * self.log_prior(grasps)
+
+    def cost(self, grasps: Tensor) -> Tensor:
+        """The grasp cost ``(N,)`` the planner minimises: −log F − w_prior·(faded) log p_MDN."""
+        return -self.log_success(grasps) - self.w_prior * self.faded_log_prior(grasps)
+
+
+# ----------------------------------------------------------------------------- frames and the grasp vector
+
+
+def invert(T: Tensor) -> Tensor:
+    """Inverse ``(..., 4, 4)`` of rigid transforms."""
+    rot_t = T[..., :3, :3].transpose(-1, -2)
+    out = torch.zeros_like(T)
+    out[..., :3, :3] = rot_t
+    out[..., :3, 3] = -(rot_t @ T[..., :3, 3:4])[..., 0]
+    out[..., 3, 3] = 1.0
+    return out
+
+
+def matrix_to_rpy(rot: Tensor) -> Tensor:
+    """Fixed-axis XYZ angles ``(..., 3)`` of rotations ``(..., 3, 3)`` (R = Rz(yaw)·Ry(pitch)·Rx(roll)), the
+    branch pitch ∈ [−π/2, π/2] of the grasp data (scipy ``as_euler("xyz")``); differentiable except exactly at
+    pitch = ±π/2 (a top grasp straight down), where roll and yaw are not separately defined."""
+    roll = torch.atan2(rot[..., 2, 1], rot[..., 2, 2])
+    pitch = torch.atan2(-rot[..., 2, 0], torch.hypot(rot[..., 0, 0], rot[..., 1, 0]))
+    yaw = torch.atan2(rot[..., 1, 0], rot[..., 0, 0])
+    return torch.stack([roll, pitch, yaw], dim=-1)
+
+
+def grasp_vector(palm_in_object: Tensor, preshape: Tensor) -> Tensor:
+    """The model's 7-D grasps ``(B, 7)`` [x, y, z, roll, pitch, yaw, preshape] from ``(B, 4, 4)`` and ``(B,)``."""
+    return torch.cat([palm_in_object[:, :3, 3], matrix_to_rpy(palm_in_object[:, :3, :3]), preshape[:, None]], -1)
+
+
+def object_at_place(palm_place: Tensor, palm_grasp: Tensor, object_pose: Tensor) -> Tensor:
+    """The coupling: object pose ``(B, 4, 4)`` = FK(q_place)·(T_obj⁻¹·FK(q_grasp))⁻¹ (rigid grasp)."""
+    return palm_place @ invert(palm_grasp) @ object_pose
+
+
+@dataclass(frozen=True)
+class _State:
+    """Kinematics of one batch: palms ``(B, 4, 4)`` (None where the stage has no such config), preshape ``(B,)``,
+    palm in object ``(B, 4, 4)``, object at place ``(B, 4, 4)`` or None, hand points ``(B, N + K, 3)`` palm frame."""
+
+    palm_grasp: Tensor
+    palm_place: Tensor | None
+    preshape: Tensor
+    palm_in_object: Tensor
+    object_place: Tensor | None
+    hand: Tensor
+
+
+class PickPlaceProblem:
+    """The solver :class:`~jointpnp_cli.planning.solver.Problem` of one pick and place (module docstring)."""
+
+    def __init__(
+        self,
+        scene: PlanScene,
+        grasp: GraspScorer,
+        kin: ArmKinematics,
+        hand: HandGeometry,
+        cfg: PlanningConfig,
+        stage: Stage = Stage.JOINT,
+        fixed_grasp: tuple[np.ndarray, float] | None = None,
+        place_bounds: tuple[np.ndarray, np.ndarray] | None = None,
+    ) -> None:
+        if stage is Stage.PLACE and fixed_grasp is None:
+            raise ValueError("the place stage needs fixed_grasp = (q_grasp (7,), preshape)")
+        self.scene, self.grasp, self.kin, self.hand, self.cfg, self.stage = scene, grasp, kin, hand, cfg, stage
+        self.dtype, self.device = scene.object_pose.dtype, scene.object_pose.device
+        self._fixed = None if fixed_grasp is None else self._tensor(np.r_[fixed_grasp[0], fixed_grasp[1]])
+        self._place_bounds = place_bounds
+        self._offsets = self._point_offsets()
+        self._tables = TablesField(scene.tables, scene.object_pose)
+        self._cache: tuple[Tensor, _State, int] | None = None
+
+    def _tensor(self, a: np.ndarray | Sequence[float]) -> Tensor:
+        return torch.as_tensor(np.asarray(a, dtype=np.float64), dtype=self.dtype, device=self.device)
+
+    # ------------------------------------------------------------------ variables
+
+    @property
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        m = self.cfg.joint_margin
+        arm = (np.asarray(ARM_LOWER) + m, np.asarray(ARM_UPPER) - m)
+        if self.stage is Stage.PLACE:
+            return self._place_bounds or arm
+        lo, hi = np.r_[arm[0], PRESHAPE_RANGE[0]], np.r_[arm[1], PRESHAPE_RANGE[1]]
+        return (lo, hi) if self.stage is Stage.GRASP else (np.r_[arm[0], lo], np.r_[arm[1], hi])
+
+    def full(self, x: np.ndarray) -> np.ndarray:
+        """The 15-D decision vector of this stage's ``x (n,)`` (the grasp stage has no q_place: NaN)."""
+        x = np.asarray(x, dtype=np.float64)
+        if self.stage is Stage.PLACE:
+            assert self._fixed is not None
+            return np.r_[x, self._fixed.cpu().numpy()]
+        return np.r_[np.full(N_ARM, np.nan), x] if self.stage is Stage.GRASP else x.copy()
+
+    def _split(self, x: Tensor) -> tuple[Tensor | None, Tensor, Tensor]:
+        """(q_place or None, q_grasp, preshape) of a batch ``x (B, n)``."""
+        if self.stage is Stage.JOINT:
+            return x[:, :N_ARM], x[:, N_ARM : 2 * N_ARM], x[:, 2 * N_ARM]
+        if self.stage is Stage.GRASP:
+            return None, x[:, :N_ARM], x[:, N_ARM]
+        assert self._fixed is not None
+        fixed = self._fixed.to(x).expand(x.shape[0], -1)
+        return x, fixed[:, :N_ARM], fixed[:, N_ARM]
+
+    def state(self, x: Tensor) -> _State:
+        """Kinematics of ``x (B, n)``, cached for the last batch (the solver asks for costs, then constraints, of
+        the same tensor; the key is the tensor object and its version counter)."""
+        if self._cache is not None and self._cache[0] is x and self._cache[2] == x._version:
+            return self._cache[1]
+        q_place, q_grasp, preshape = self._split(x)
+        qs = q_grasp if q_place is None else torch.cat([q_grasp, q_place])
+        palms = self.kin.fk(qs)
+        palm_grasp, palm_place = palms[: len(x)], (None if q_place is None else palms[len(x) :])
+        palm_in_obj = invert(self.scene.object_pose) @ palm_grasp
+        obj = None if palm_place is None else object_at_place(palm_place, palm_grasp, self.scene.object_pose)
+        spheres = self.hand.sphere_centres.to(x).expand(len(x), -1, 3)
+        pts = torch.cat([hand_points(preshape, self.hand), spheres], dim=1)
+        st = _State(palm_grasp, palm_place, preshape, palm_in_obj, obj, pts)
+        self._cache = (x, st, x._version)
+        return st
+
+    # ------------------------------------------------------------------ costs
+
+    def cost_terms(self, x: Tensor) -> Terms:
+        st, cfg, out = self.state(x), self.cfg, {}
+        if self.stage is not Stage.PLACE and cfg.w_grasp > 0:
+            g = grasp_vector(st.palm_in_object, st.preshape)
+            out["grasp_success"] = -cfg.w_grasp * self.grasp.log_success(g)
+            out["grasp_prior"] = -cfg.w_grasp * self.grasp.w_prior * self.grasp.faded_log_prior(g)
+        if st.object_place is not None and cfg.w_place > 0:
+            out["placement"] = cfg.w_place * self.scene.task.alpha * task_cost(self.scene.task, st.object_place)
+        if self.stage is Stage.JOINT and cfg.w_joint_reg > 0:
+            out["joint_reg"] = cfg.w_joint_reg * (x[:, :N_ARM] - x[:, N_ARM : 2 * N_ARM]).square().sum(1)
+        return out
+
+    # ------------------------------------------------------------------ constraints
+
+    def constraint_terms(self, x: Tensor) -> Terms:
+        st, sc = self.state(x), self.scene
+        at_grasp = None if self.stage is Stage.PLACE else transform_points_t(st.palm_grasp, st.hand)
+        at_place = None if st.palm_place is None else transform_points_t(st.palm_place, st.hand)
+        out: Terms = {} if at_grasp is None else self._hand_object(at_grasp)
+        hands = {"grasp_table": at_grasp, "place_table": at_place}
+        out |= self._clearances(self._tables, {k: (v, self._offsets["table"]) for k, v in hands.items()})
+        if st.object_place is not None:
+            out |= self._placement(st.object_place)
+        if sc.env_field is not None:
+            env: dict[str, tuple[Tensor | None, Tensor | float]] = {}
+            if sc.clutter_at_pick:
+                env["grasp_clutter"] = (at_grasp, self._offsets["clutter"])
+            if st.object_place is not None:
+                obj = transform_points_t(st.object_place, sc.object_points)
+                env["place_object"] = (obj, self.cfg.object_clearance)
+                env["place_hand"] = (at_place, self._offsets["hand"])
+            out |= self._clearances(sc.env_field, env)
+        return out
+
+    def equality_terms(self, x: Tensor) -> Terms:
+        return {}
+
+    def _point_offsets(self) -> dict[str, Tensor]:
+        """Per hand point (palm, fingers, then wrist spheres) the amount ``r + margin`` each clearance needs."""
+        cfg, labels = self.cfg, hand_labels(self.hand).to(self.device)
+        radii = torch.cat([torch.zeros(len(labels), dtype=self.dtype, device=self.device),
+                           self.hand.sphere_radii.to(self.dtype)])  # fmt: skip
+        k = len(self.hand.sphere_radii)
+        shell = torch.cat([labels == PALM, torch.ones(k, dtype=torch.bool, device=self.device)])
+        fingers = torch.cat([labels >= FINGER_1, torch.zeros(k, dtype=torch.bool, device=self.device)])
+        table = torch.where(shell, radii + cfg.table_clearance, radii + cfg.finger_table_clearance)
+        return {"shell": shell, "fingers": fingers, "palm": radii + cfg.palm_clearance, "table": table,
+                "finger": radii + cfg.finger_clearance, "clutter": radii + cfg.clutter_clearance,
+                "hand": radii + cfg.hand_clearance}  # fmt: skip
+
+    def _clearances(self, field: Field, parts: dict[str, tuple[Tensor | None, Tensor | float]]) -> Terms:
+        """One query of ``field`` for several point sets ``name: (points (B, N_k, 3) or None, offset (N_k,) or a
+        number)``; each gives ``(B, 1)``: g = −softmin_i(sd(p_i) − offset_i) ≤ 0, i.e. every point clears its
+        offset (conservatively: the soft-min is below the min)."""
+        live = {k: v for k, v in parts.items() if v[0] is not None}
+        if not live:
+            return {}
+        tau = self.cfg.temperature
+        pts = [p for p, _ in live.values() if p is not None]
+        value, _ = field.query(torch.cat(pts, dim=1), tau)
+        out, start = {}, 0
+        for name, (p, offset) in live.items():
+            assert p is not None
+            part = value[:, start : start + p.shape[1]]
+            start += p.shape[1]
+            out[name] = -softmin(part - offset, tau, dim=1)[:, None]
+        return out
+
+    def _hand_object(self, hand: Tensor) -> Terms:
+        """At grasp: palm shell + wrist spheres ≥ palm_clearance from the pick object, fingers not inside it."""
+        off, tau = self._offsets, self.cfg.temperature
+        value, _ = self.scene.pick_field.query(hand, tau)
+        return {
+            "grasp_palm": -softmin((value - off["palm"])[:, off["shell"]], tau, dim=1)[:, None],
+            "grasp_fingers": -softmin((value - off["finger"])[:, off["fingers"]], tau, dim=1)[:, None],
+        }
+
+    def _placement(self, obj: Tensor) -> Terms:
+        """Region, resting height and (SE(2) tasks) upright of the object at place."""
+        out = {"place_region": self._region(obj), "place_height": self._height(obj)}
+        if self.scene.task.kind != "stack":
+            tilt = 1.0 - obj[:, 2, 2] - (1.0 - math.cos(math.radians(self.cfg.upright_tol_deg)))
+            out["place_upright"] = tilt[:, None]
+        return out
+
+    def _region(self, obj: Tensor) -> Tensor:
+        """``(B, 16)``: the 4 bottom corners of the object box inside the region, g = bound violations (m)."""
+        dx, dy, dz = self.scene.object_dims
+        corners = obj.new_tensor([[sx * dx / 2, sy * dy / 2, -dz / 2] for sx in (-1, 1) for sy in (-1, 1)])
+        xy = transform_points_t(obj, corners)[..., :2]  # (B, 4, 2)
+        x0, x1, y0, y1 = self.scene.region
+        g = torch.stack([x0 - xy[..., 0], xy[..., 0] - x1, y0 - xy[..., 1], xy[..., 1] - y1], dim=-1)
+        return g.reshape(len(obj), -1)
+
+    def _height(self, obj: Tensor) -> Tensor:
+        """``(B, 2)``: rest height ≤ z − place_top ≤ rest height + rest_band."""
+        z = obj[:, 2, 3] - self.scene.place_top
+        lo = self.scene.rest_height
+        return torch.stack([lo - z, z - (lo + self.cfg.rest_band)], dim=-1)
