@@ -251,7 +251,7 @@ def _grasps_from(ctx: PlanContext, q: np.ndarray, preshape: float) -> GraspSampl
 def sampling(ctx: PlanContext) -> MethodResult:
     """Monte-Carlo pairs from the priors, the best few refined with the grasp fixed."""
     start, pl = time.perf_counter(), ctx.cfg.planning
-    grasps = _grasps(ctx, pl.sampling_grasps)
+    grasps = _feasible_first(ctx, _grasps(ctx, 3 * pl.sampling_grasps)).take(slice(0, pl.sampling_grasps))
     if not len(grasps):
         return _failed(SolveStatus.NO_INIT, "no IK-feasible grasp among the MDN samples", time.perf_counter() - start)
     per = math.ceil(pl.sampling_n / len(grasps))
@@ -262,6 +262,20 @@ def sampling(ctx: PlanContext) -> MethodResult:
     ranked, reps = _by_cost(ctx, xs, fixed_grasp=True)
     t_init = time.perf_counter() - start
     return _refine_best(ctx, ranked[: pl.sampling_refine], reps[: pl.sampling_refine], t_init, len(xs))
+
+
+def _feasible_first(ctx: PlanContext, grasps: GraspSamples) -> GraspSamples:
+    """The grasps meeting every grasp constraint (≤ tol) first, each group in grasp-cost order: the refinement
+    cannot move a sampled grasp, so one that violates them makes every pair it is in infeasible."""
+    if not len(grasps):
+        return grasps
+    x = torch.cat([grasps.q, grasps.preshape[:, None]], 1)
+    with torch.no_grad():
+        cons = ctx.problem(Stage.GRASP).constraint_terms(x)
+    worst = torch.stack([v.reshape(len(x), -1).amax(1) for v in cons.values()]).amax(0)
+    bad = (worst > ctx.cfg.planning.solver.tol).cpu().numpy()
+    order = sorted(range(len(grasps)), key=lambda i: (bool(bad[i]), i))
+    return grasps.take(torch.as_tensor(order, device=grasps.q.device))
 
 
 def _refine_best(ctx: PlanContext, xs: np.ndarray, reps: list[TermReport], t_init: float, n_pairs: int) -> MethodResult:

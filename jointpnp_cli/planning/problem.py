@@ -284,9 +284,12 @@ class PickPlaceProblem:
         if self._cache is not None and self._cache[0] is x and self._cache[2] == x._version:
             return self._cache[1]
         q_place, q_grasp, preshape = self._split(x)
-        qs = q_grasp if q_place is None else torch.cat([q_grasp, q_place])
-        palms = self.kin.fk(qs)
-        palm_grasp, palm_place = palms[: len(x)], (None if q_place is None else palms[len(x) :])
+        if self.stage is Stage.PLACE:  # the grasp is a constant: one FK row for it
+            palms = self.kin.fk(torch.cat([q_grasp[:1], x]))
+            palm_grasp, palm_place = palms[:1].expand(len(x), 4, 4), palms[1:]
+        else:
+            palms = self.kin.fk(q_grasp if q_place is None else torch.cat([q_grasp, q_place]))
+            palm_grasp, palm_place = palms[: len(x)], (None if q_place is None else palms[len(x) :])
         palm_in_obj = invert(self.scene.object_pose) @ palm_grasp
         obj = None if palm_place is None else object_at_place(palm_place, palm_grasp, self.scene.object_pose)
         spheres = self.hand.sphere_centres.to(x).expand(len(x), -1, 3)

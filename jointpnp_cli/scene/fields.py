@@ -1,9 +1,12 @@
-"""Reading typed fields out of parsed YAML while collecting every problem (file, field, expectation)."""
+"""Scene YAML: the dialect (YAML 1.2 booleans) and reading typed fields while collecting every problem."""
 
 from __future__ import annotations
 
 import math
+import re
 from typing import Any
+
+import yaml
 
 from jointpnp_cli.errors import Problem
 
@@ -94,3 +97,37 @@ class FieldReader:
 def _short(val: Any) -> str:
     text = "" if val == "" else repr(val)
     return text if len(text) <= 60 else text[:57] + "..."
+
+
+# ----------------------------------------------------------------------------- YAML 1.2 booleans
+
+
+class _Loader(yaml.SafeLoader):
+    """A safe loader with YAML 1.2 booleans: only true/false, so ``on: pick_table`` keeps the key ``on``."""
+
+
+class _Dumper(yaml.SafeDumper):
+    """A safe dumper that writes ``on`` (and yes/no/off) unquoted, as :class:`_Loader` reads them."""
+
+
+def _yaml12_bools(cls: type[yaml.SafeLoader] | type[yaml.SafeDumper]) -> None:
+    cls.yaml_implicit_resolvers = {
+        first: [(tag, rx) for tag, rx in resolvers if tag != "tag:yaml.org,2002:bool"]
+        for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+    }
+    pattern = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
+    cls.add_implicit_resolver("tag:yaml.org,2002:bool", pattern, list("tTfF"))
+
+
+_yaml12_bools(_Loader)
+_yaml12_bools(_Dumper)
+
+
+def read_yaml(text: str) -> Any:
+    """Parse scene YAML safely, with YAML 1.2 booleans."""
+    return yaml.load(text, Loader=_Loader)
+
+
+def dump_yaml(data: Any) -> str:
+    """Write scene YAML that :func:`read_yaml` reads back unchanged (flow style for short lists)."""
+    return yaml.dump(data, Dumper=_Dumper, sort_keys=False, default_flow_style=None, width=110)

@@ -7,7 +7,6 @@ problem found (file, dotted field, what was expected). Fields beyond the schema 
 
 from __future__ import annotations
 
-import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -15,7 +14,7 @@ from typing import Any
 import yaml
 
 from jointpnp_cli.errors import InputError
-from jointpnp_cli.scene.fields import FieldReader
+from jointpnp_cli.scene.fields import FieldReader, dump_yaml, read_yaml
 
 COSTS = ("target", "pack", "stack", "inline")
 ROLES = ("pick", "clutter")
@@ -124,40 +123,6 @@ class SceneSpec:
     def to_dict(self) -> dict[str, Any]:
         """The YAML form (inverse of :func:`parse_scene`)."""
         return scene_to_dict(self)
-
-
-# ----------------------------------------------------------------------------- YAML 1.2 booleans
-
-
-class _Loader(yaml.SafeLoader):
-    """A safe loader with YAML 1.2 booleans: only true/false, so ``on: pick_table`` keeps the key ``on``."""
-
-
-class _Dumper(yaml.SafeDumper):
-    """A safe dumper that writes ``on`` (and yes/no/off) unquoted, as :class:`_Loader` reads them."""
-
-
-def _yaml12_bools(cls: type[yaml.SafeLoader] | type[yaml.SafeDumper]) -> None:
-    cls.yaml_implicit_resolvers = {
-        first: [(tag, rx) for tag, rx in resolvers if tag != "tag:yaml.org,2002:bool"]
-        for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
-    }
-    pattern = re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$")
-    cls.add_implicit_resolver("tag:yaml.org,2002:bool", pattern, list("tTfF"))
-
-
-_yaml12_bools(_Loader)
-_yaml12_bools(_Dumper)
-
-
-def read_yaml(text: str) -> Any:
-    """Parse scene YAML safely, with YAML 1.2 booleans."""
-    return yaml.load(text, Loader=_Loader)
-
-
-def dump_yaml(data: Any) -> str:
-    """Write scene YAML that :func:`read_yaml` reads back unchanged (flow style for short lists)."""
-    return yaml.dump(data, Dumper=_Dumper, sort_keys=False, default_flow_style=None, width=110)
 
 
 # ----------------------------------------------------------------------------- loading
