@@ -6,7 +6,9 @@
 * baseline in the same run: the same 64 grasps with the encoder re-run for every grasp (what conditioning saves).
 
 Uses the shipped checkpoint (``checkpoints/grasp_voxel.pt``) when it exists, else a freshly initialised model
-of the default architecture (same cost). Usage: ``.venv/bin/python benchmarks/perf_grasp.py [--reps N]
+of the default architecture (same cost). One torch thread by default: these ops are tiny, and with two threads
+torch's OpenMP workers slow down 20–50× whenever another process holds the second core (measured on this
+2-core box: 3 ms → 136 ms). Usage: ``.venv/bin/python benchmarks/perf_grasp.py [--reps N]
 [--threads N] [--checkpoint PATH]``. The last line is ``grasp: value_grad_ms_64=<…> encode_ms=<…>
 checkpoint_mb=<…>``.
 """
@@ -62,7 +64,7 @@ def inputs(n: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--reps", type=int, default=50)
-    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--threads", type=int, default=1)
     parser.add_argument("--checkpoint", type=Path, default=REPO_ROOT / GraspModelConfig().checkpoint)
     args = parser.parse_args()
     torch.set_num_threads(args.threads)

@@ -135,8 +135,13 @@ def test_grasp_samples_are_ik_consistent_outside_the_box_and_ranked(kin: ArmKine
     assert 0 < len(samples) <= 5
     palm_obj = invert(scene.object_pose) @ kin.fk(samples.q)
     assert torch.allclose(palm_obj, samples.palm_in_object, atol=1e-10)
-    assert bool((samples.cost[1:] >= samples.cost[:-1]).all())
     assert torch.allclose(samples.cost, scorer.cost(samples.vectors))
+    # the MDN modes interleaved (0, 1, 0, 1, … while both have grasps), each in grasp-cost order
+    modes = samples.mode.tolist()
+    assert modes[:2] in ([0, 1], [1, 0]) or len(set(modes)) == 1
+    for k in set(modes):
+        c = samples.cost[samples.mode == k]
+        assert bool((c[1:] >= c[:-1]).all())
     # a solved grasp turned into samples again is the same grasp
     q = side_grasp_q(kin)[None]
     again = rank_grasps(scorer, scene, kin, q, q.new_tensor([0.3]))

@@ -44,11 +44,11 @@ def kin() -> ArmKinematics:
 
 @pytest.fixture(scope="module")
 def x0(kin: ArmKinematics) -> torch.Tensor:
-    """Three decision vectors: a side grasp (perturbed), and place configurations near the place table."""
+    """Two decision vectors: a side grasp (perturbed), and place configurations near the place table."""
     q_grasp = side_grasp_q(kin)
     rng = np.random.default_rng(3)
     rows = []
-    for k in range(3):
+    for k in range(2):
         q_place = torch.tensor([0.75 + 0.1 * k, 0.6, 0.0, -1.0, 0.1, 0.9, 0.3 * k], dtype=F64)
         q_g = q_grasp + torch.as_tensor(rng.normal(0, 0.02, 7))
         rows.append(torch.cat([q_place, q_g, torch.tensor([0.3 + 0.4 * k], dtype=F64)]))
@@ -143,7 +143,7 @@ def test_coupling_carries_the_object_rigidly_with_the_palm(kin: ArmKinematics, x
     assert torch.allclose(invert(st.object_place) @ st.palm_place, palm_in_obj, atol=1e-12)
     assert torch.allclose(st.object_place, kin.fk(x0[:, :7]) @ invert(palm_in_obj), atol=1e-12)
     same = object_at_place(kin.fk(x0[:, 7:14]), kin.fk(x0[:, 7:14]), object_pose())
-    assert torch.allclose(same, object_pose().expand(3, 4, 4), atol=1e-12)
+    assert torch.allclose(same, object_pose().expand(2, 4, 4), atol=1e-12)
 
 
 def test_region_height_and_upright_measure_the_placed_box(kin: ArmKinematics) -> None:

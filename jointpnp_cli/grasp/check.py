@@ -31,6 +31,7 @@ from jointpnp_cli.grasp.inference import infer_grasps
 from jointpnp_cli.grasp.model import GraspModel
 from jointpnp_cli.grasp.sampler import sample_for_frame
 from jointpnp_cli.grasp.splits import grasp_object, object_splits
+from jointpnp_cli.grasp.train import log_line
 from jointpnp_cli.grasp.trial import GraspBench, build_bench, run_trial
 from jointpnp_cli.scene.generate import PICK_TABLE
 
@@ -158,4 +159,11 @@ def physics_check(
                 bench.close()
         if progress is not None and task is not None:
             progress.advance(task)
+        if k % 10 == 9 or k == n_views - 1:
+            done = summarize(rows, skipped)
+            log_line(
+                progress,
+                f"physics check {k + 1}/{n_views}: optimized {done['optimized_successes']}, "
+                f"heuristic {done['heuristic_successes']} of {done['n_views']}",
+            )
     return {**summarize(rows, skipped), "split": split, "trials": rows, "time_s": time.perf_counter() - start}

@@ -179,6 +179,12 @@ class History:
     best_prior_epoch: int = -1
 
 
+def log_line(progress: Progress | None, text: str) -> None:
+    """A plain progress line when the bars cannot be drawn (output to a file or a pipe)."""
+    if progress is not None and not progress.console.is_terminal:
+        progress.console.print(text, highlight=False)
+
+
 def class_weights(labels: Tensor, mode: str) -> tuple[float, float]:
     """BCE weights (negative, positive): ``balanced`` gives each class half of the total weight."""
     n, n_pos = float(len(labels)), float(labels.sum())
@@ -250,6 +256,7 @@ def train_classifier(
                 "time_s": time.perf_counter() - start,
             }
         )
+        log_line(progress, f"classifier epoch {epoch + 1}/{epochs}: loss {loss:.4f}, val AUC {val_m['auc']:.3f}")
         auc = val_m["auc"] if np.isfinite(val_m["auc"]) else -val_m["log_loss"]
         if auc > best_auc:
             best, best_auc, history.best_epoch = copy.deepcopy(model.classifier.state_dict()), auc, epoch
@@ -327,6 +334,8 @@ def train_prior(
         with torch.no_grad():
             nll = float(-model.prior.condition(v_enc[v_rows]).log_prob(v_grasps).mean()) if len(v_rows) else total
         history.prior.append({"epoch": epoch, "train_nll": total / max(len(rows), 1), "val_nll": nll})
+        if epoch % 10 == 9 or epoch == epochs - 1:
+            log_line(progress, f"prior epoch {epoch + 1}/{epochs}: val NLL {nll:.3f}")
         if nll < best_nll:
             best, best_nll, history.best_prior_epoch = copy.deepcopy(model.prior.state_dict()), nll, epoch
         if progress is not None and task is not None:

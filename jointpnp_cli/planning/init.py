@@ -44,20 +44,22 @@ HAND_PAD = 0.4  # m: the occupancy grid extends this far beyond the region (hand
 
 @dataclass(frozen=True)
 class GraspSamples:
-    """IK-feasible grasps, best first: ``q`` (G, 7) rad, ``preshape`` (G,), ``palm_in_object`` (G, 4, 4) (from
-    FK(q), so exactly consistent with q), ``vectors`` (G, 7) model grasps, ``cost`` (G,) grasp cost."""
+    """IK-feasible grasps: ``q`` (G, 7) rad, ``preshape`` (G,), ``palm_in_object`` (G, 4, 4) (from FK(q), so
+    exactly consistent with q), ``vectors`` (G, 7) model grasps, ``cost`` (G,) grasp cost, ``mode`` (G,) the MDN
+    component each was drawn from."""
 
     q: Tensor
     preshape: Tensor
     palm_in_object: Tensor
     vectors: Tensor
     cost: Tensor
+    mode: Tensor
 
     def __len__(self) -> int:
         return int(self.q.shape[0])
 
     def take(self, index: Tensor | slice) -> GraspSamples:
-        return GraspSamples(*(t[index] for t in (self.q, self.preshape, self.palm_in_object, self.vectors, self.cost)))
+        return GraspSamples(*(t[index] for t in _fields(self)))
 
 
 def wrist_reachable(palm: Tensor, hand: HandGeometry, slack: float = 0.005) -> Tensor:
@@ -68,9 +70,9 @@ def wrist_reachable(palm: Tensor, hand: HandGeometry, slack: float = 0.005) -> T
     return (d >= WRIST_SPAN[0] + slack) & (d <= WRIST_SPAN[1] - slack)
 
 
-def _draw(scorer: GraspScorer, scene: PlanScene, n: int, generator: torch.Generator) -> Tensor:
-    """``(≤n, 7)`` MDN grasps outside the object box and above the table."""
-    g = scorer.mixture.sample(n, generator)[0].to(scene.object_pose)
+def _draw(scorer: GraspScorer, scene: PlanScene, n: int, component: int, generator: torch.Generator) -> Tensor:
+    """``(≤n, 7)`` grasps of one MDN component, outside the object box and above the table."""
+    g = scorer.mixture.sample(n, generator, component=component)[0].to(scene.object_pose)
     g[:, 6] = g[:, 6].clamp(0.0, math.pi / 2)
     half = scene.object_pose.new_tensor(scene.object_dims) / 2
     inside = (g[:, :3].abs() < half).all(-1)
@@ -87,33 +89,54 @@ def sample_grasps(
     generator: torch.Generator,
     rounds: int = 4,
 ) -> GraspSamples:
-    """Up to ``wanted`` IK-feasible MDN grasps (``cfg.grasp_samples`` draws per round), lowest grasp cost first."""
-    kept: list[tuple[Tensor, Tensor]] = []
+    """Up to ``wanted`` IK-feasible MDN grasps, ``cfg.grasp_samples`` draws per round shared by the components (the
+    top and side modes). Each mode's grasps are ranked by grasp cost and the modes interleaved (best of each, then
+    the second of each, …), as the authors alternate the modes: the best grasp alone may not suit the placement."""
+    k_modes = int(scorer.mixture.log_weights.shape[-1])
+    kept: list[list[tuple[Tensor, Tensor]]] = [[] for _ in range(k_modes)]
     for _ in range(rounds):
-        g = _draw(scorer, scene, cfg.grasp_samples, generator)
-        rot = euler_to_matrix_t(g[:, 3:6])
-        palm_obj = torch.eye(4, dtype=g.dtype, device=g.device).repeat(len(g), 1, 1)
-        palm_obj[:, :3, :3], palm_obj[:, :3, 3] = rot, g[:, :3]
-        palm = scene.object_pose @ palm_obj
-        ok = wrist_reachable(palm, hand)
-        if ok.any():
-            ik = kin.ik(palm[ok], n_seeds=cfg.ik_seeds, generator=generator)
-            kept.append((ik.q[ik.success], g[ok][ik.success, 6]))
-        if sum(len(k[0]) for k in kept) >= wanted:
+        for k in range(k_modes):
+            g = _draw(scorer, scene, max(1, cfg.grasp_samples // k_modes), k, generator)
+            palm = scene.object_pose @ _palm_matrices(g)
+            ok = wrist_reachable(palm, hand)
+            if ok.any():
+                ik = kin.ik(palm[ok], n_seeds=cfg.ik_seeds, generator=generator)
+                kept[k].append((ik.q[ik.success], g[ok][ik.success, 6]))
+        if sum(len(q) for mode in kept for q, _ in mode) >= wanted:
             break
-    q = torch.cat([k[0] for k in kept]) if kept else scene.object_pose.new_zeros(0, 7)
-    preshape = torch.cat([k[1] for k in kept]) if kept else scene.object_pose.new_zeros(0)
-    return rank_grasps(scorer, scene, kin, q, preshape).take(slice(0, wanted))
+    like = scene.object_pose
+    q_of = [torch.cat([q for q, _ in m] or [like.new_zeros(0, 7)]) for m in kept]
+    pre_of = [torch.cat([p for _, p in m] or [like.new_zeros(0)]) for m in kept]
+    modes = [rank_grasps(scorer, scene, kin, q_of[k], pre_of[k], k) for k in range(k_modes)]
+    order = [(rank, k) for k, m in enumerate(modes) for rank in range(len(m))]
+    parts = [modes[k].take(slice(rank, rank + 1)) for rank, k in sorted(order)[:wanted]]
+    if not parts:
+        return modes[0]
+    return GraspSamples(*(torch.cat(t) for t in zip(*(_fields(p) for p in parts), strict=True)))
 
 
-def rank_grasps(scorer: GraspScorer, scene: PlanScene, kin: ArmKinematics, q: Tensor, preshape: Tensor) -> GraspSamples:
+def _palm_matrices(g: Tensor) -> Tensor:
+    """Palm-in-object transforms ``(N, 4, 4)`` of 7-D grasps ``(N, 7)``."""
+    out = torch.eye(4, dtype=g.dtype, device=g.device).repeat(len(g), 1, 1)
+    out[:, :3, :3], out[:, :3, 3] = euler_to_matrix_t(g[:, 3:6]), g[:, :3]
+    return out
+
+
+def _fields(s: GraspSamples) -> tuple[Tensor, ...]:
+    return s.q, s.preshape, s.palm_in_object, s.vectors, s.cost, s.mode
+
+
+def rank_grasps(
+    scorer: GraspScorer, scene: PlanScene, kin: ArmKinematics, q: Tensor, preshape: Tensor, mode: int = 0
+) -> GraspSamples:
     """:class:`GraspSamples` of arm configurations ``q (G, 7)`` and ``preshape (G,)``, lowest grasp cost first."""
     with torch.no_grad():
         palm_obj = invert(scene.object_pose) @ kin.fk(q) if len(q) else q.new_zeros(0, 4, 4)
         vec = grasp_vector(palm_obj, preshape) if len(q) else q.new_zeros(0, 7)
         cost = scorer.cost(vec) if len(q) else q.new_zeros(0)
     order = torch.argsort(cost)
-    return GraspSamples(q[order], preshape[order], palm_obj[order], vec[order], cost[order])
+    modes = torch.full((len(q),), mode, dtype=torch.long, device=q.device)
+    return GraspSamples(q[order], preshape[order], palm_obj[order], vec[order], cost[order], modes)
 
 
 # ----------------------------------------------------------------------------- occupancy and FFT correlation

@@ -240,14 +240,13 @@ class PickPlaceProblem:
             raise ValueError("the place stage needs fixed_grasp = (q_grasp (7,), preshape)")
         self.scene, self.grasp, self.kin, self.hand, self.cfg, self.stage = scene, grasp, kin, hand, cfg, stage
         self.dtype, self.device = scene.object_pose.dtype, scene.object_pose.device
-        self._fixed = None if fixed_grasp is None else self._tensor(np.r_[fixed_grasp[0], fixed_grasp[1]])
+        self._fixed = (
+            None if fixed_grasp is None else scene.object_pose.new_tensor(np.r_[fixed_grasp[0], fixed_grasp[1]])
+        )
         self._place_bounds = place_bounds
         self._offsets = self._point_offsets()
         self._tables = TablesField(scene.tables, scene.object_pose)
         self._cache: tuple[Tensor, _State, int] | None = None
-
-    def _tensor(self, a: np.ndarray | Sequence[float]) -> Tensor:
-        return torch.as_tensor(np.asarray(a, dtype=np.float64), dtype=self.dtype, device=self.device)
 
     # ------------------------------------------------------------------ variables
 
@@ -284,12 +283,10 @@ class PickPlaceProblem:
         if self._cache is not None and self._cache[0] is x and self._cache[2] == x._version:
             return self._cache[1]
         q_place, q_grasp, preshape = self._split(x)
-        if self.stage is Stage.PLACE:  # the grasp is a constant: one FK row for it
-            palms = self.kin.fk(torch.cat([q_grasp[:1], x]))
-            palm_grasp, palm_place = palms[:1].expand(len(x), 4, 4), palms[1:]
-        else:
-            palms = self.kin.fk(q_grasp if q_place is None else torch.cat([q_grasp, q_place]))
-            palm_grasp, palm_place = palms[: len(x)], (None if q_place is None else palms[len(x) :])
+        n_grasp = 1 if self.stage is Stage.PLACE else len(x)  # place stage: the grasp is one constant FK row
+        palms = self.kin.fk(q_grasp[:n_grasp] if q_place is None else torch.cat([q_grasp[:n_grasp], q_place]))
+        palm_grasp = palms[:n_grasp].expand(len(x), 4, 4)
+        palm_place = None if q_place is None else palms[n_grasp:]
         palm_in_obj = invert(self.scene.object_pose) @ palm_grasp
         obj = None if palm_place is None else object_at_place(palm_place, palm_grasp, self.scene.object_pose)
         spheres = self.hand.sphere_centres.to(x).expand(len(x), -1, 3)
