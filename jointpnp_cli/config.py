@@ -27,6 +27,7 @@ from jointpnp_cli.schemas.grasp import (
     GraspQuickConfig,
     GraspTrainConfig,
 )
+from jointpnp_cli.schemas.motion import ExecutionConfig, MotionConfig, OutcomeConfig, PipelineConfig
 from jointpnp_cli.schemas.scenes import ClutterPackSuite, ScenesConfig, SequenceSuite, UnreachableTargetSuite
 from jointpnp_cli.schemas.sim import (
     CameraConfig,
@@ -44,13 +45,17 @@ __all__ = [
     "CameraConfig",
     "ClutterPackSuite",
     "Config",
+    "ExecutionConfig",
     "GraspConfigGroup",
     "GraspDataConfig",
     "GraspModelConfig",
     "GraspQuickConfig",
     "GraspTrainConfig",
+    "MotionConfig",
+    "OutcomeConfig",
     "PerceptionConfig",
     "PhysicsConfig",
+    "PipelineConfig",
     "PlanningConfig",
     "RenderConfig",
     "RobotConfig",
@@ -153,6 +158,10 @@ class Config:
     scenes: ScenesConfig = field(default_factory=ScenesConfig)
     grasp: GraspConfigGroup = field(default_factory=GraspConfigGroup)
     planning: PlanningConfig = field(default_factory=PlanningConfig)
+    motion: MotionConfig = field(default_factory=MotionConfig)
+    execution: ExecutionConfig = field(default_factory=ExecutionConfig)
+    outcome: OutcomeConfig = field(default_factory=OutcomeConfig)
+    pipeline: PipelineConfig = field(default_factory=PipelineConfig)
 
 
 def register() -> None:
@@ -165,6 +174,8 @@ def register() -> None:
     cs.store(group="robot", name="base_robot", node=RobotConfig)
     cs.store(group="scenes", name="base_scenes", node=ScenesConfig)
     cs.store(group="planning", name="base_planning", node=PlanningConfig)
+    cs.store(group="motion", name="base_motion", node=MotionConfig)
+    cs.store(group="execution", name="base_execution", node=ExecutionConfig)
 
 
 def compose(overrides: list[str] | None = None) -> Config:

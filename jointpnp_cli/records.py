@@ -1,0 +1,82 @@
+"""The row of one trial (DESIGN §7 ``trials.csv``), shared by the pipeline that fills it and the benchmark
+runner and report that write and read it.
+
+``status`` is one of :data:`STATUSES`: ``ok`` (the plan was executed; grasp/place success say how it went),
+``plan_failed`` (no feasible plan), ``motion_failed`` (no motion for any tried plan), ``exec_failed`` (the
+simulation could not run the motion), ``timeout`` and ``error`` (set by the runner). ``failure_stage`` is
+``plan``, ``motion``, ``grasp``, ``transfer``, ``place``, … and ``failure_reason`` a short code
+(``no_motion_to_pregrasp``, ``dropped_in_transfer``, ``fell_over``, …), both empty on success.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+from typing import Any
+
+STATUSES = ("ok", "plan_failed", "motion_failed", "exec_failed", "timeout", "error")
+
+
+@dataclass(frozen=True)
+class TrialRecord:
+    """One trial; times in seconds, distances in metres, NaN where a stage did not run."""
+
+    suite: str
+    scene: str
+    method: str
+    repeat: int
+    seed: int
+    status: str
+    failure_stage: str = ""
+    failure_reason: str = ""
+    grasp_success: bool = False
+    place_success: bool = False
+    placement_likelihood: float = 0.0  # G at the achieved pose, 0 when the placement failed
+    planned_likelihood: float = math.nan  # G at the planned pose
+    target_distance_m: float = math.nan  # achieved object centre to the task target (target tasks)
+    grasp_probability: float = math.nan  # F of the planned grasp
+    max_violation: float = math.nan
+    iterations: int = 0
+    sdf_time_s: float = math.nan
+    init_time_s: float = math.nan
+    solve_time_s: float = math.nan
+    plan_time_s: float = math.nan
+    motion_time_s: float = math.nan
+    exec_time_s: float = math.nan
+    total_time_s: float = math.nan
+    n_clutter: int = 0
+    knocked_over: int = 0  # other objects knocked over during the trial
+    plans_tried: int = 0  # feasible plans handed to motion planning
+
+    def __post_init__(self) -> None:
+        if self.status not in STATUSES:
+            raise ValueError(f"status {self.status!r} is not one of {', '.join(STATUSES)}")
+
+    @property
+    def key(self) -> tuple[str, str, str, int]:
+        """(suite, scene, method, repeat): a row's identity for resuming."""
+        return self.suite, self.scene, self.method, self.repeat
+
+    def to_row(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_row(cls, row: dict[str, str]) -> TrialRecord:
+        """A record from a CSV row of strings (missing columns take their defaults)."""
+        values: dict[str, Any] = {}
+        for f in fields(cls):
+            if f.name not in row or row[f.name] is None:
+                continue
+            raw, kind = row[f.name], str(f.type)
+            if kind == "bool":
+                values[f.name] = raw.strip().lower() in ("true", "1")
+            elif kind == "int":
+                values[f.name] = int(float(raw)) if raw != "" else 0
+            elif kind == "float":
+                values[f.name] = float(raw) if raw != "" else math.nan
+            else:
+                values[f.name] = raw
+        return cls(**values)
+
+
+COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(TrialRecord))

@@ -1,0 +1,60 @@
+"""Schemas of motion planning (OMPL), physical execution, outcome judgement and the trial pipeline."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass
+class MotionConfig:
+    """OMPL joint-space planning against the *perceived* world (DESIGN §6 "Motion")."""
+
+    planner: str = "RRTConnect"
+    time_limit: float = 5.0  # s per free-space query (a query that cannot succeed fails after this)
+    constrained_time_limit: float = 10.0  # s per orientation-held transfer query
+    simplify_time: float = 0.5  # s of path simplification
+    check_resolution: float = 0.002  # OMPL validity-checking resolution (fraction of the space extent, 13.99 rad)
+    recheck_step: float = 0.01  # m: dense re-check, no robot point moves more than this between checks
+    margin: float = 0.005  # m: obstacles are inflated by this in the checker
+    orientation_tol: float = 0.2  # rad: transfer keeps the palm tilt (about horizontal axes) within this
+    constrained: bool = True  # transfer with OMPL's projected constrained planning (else free, re-checked)
+    pregrasp_offset: float = 0.10  # m back along palm +x from the grasp
+    lift: float = 0.12  # m straight up after closing
+    preplace_offset: float = 0.10  # m above the place pose
+    retract: float = 0.10  # m back along palm −x after release
+    straight_step: float = 0.005  # m between the IK waypoints of a straight segment
+    seed: int = 0  # OMPL's RNG seed is seed + the trial seed
+
+
+@dataclass
+class ExecutionConfig:
+    """Joint position control along the planned paths at the physics rate; the hand by :mod:`sim.hand`."""
+
+    joint_speed: float = 0.8  # rad/s, the fastest joint along free segments
+    straight_speed: float = 0.05  # m/s along straight segments (approach, lift, descent, retract)
+    arm_force_scale: float = 1.0  # × the URDF torque limits as motor forces
+    position_gain: float = 0.3
+    velocity_gain: float = 1.0
+    close_s: float = 1.2  # s to close the fingers
+    open_s: float = 0.8  # s to open them
+    settle_s: float = 1.0  # s after release before the placement is judged
+    hold_s: float = 0.3  # s still after the lift
+
+
+@dataclass
+class OutcomeConfig:
+    """Success criteria (DESIGN §6 "Outcome")."""
+
+    lift_min: float = 0.05  # m: grasp success needs the object raised at least this
+    tilt_max_deg: float = 20.0  # upright: object z within this of world z
+    knocked_tilt_deg: float = 20.0  # another object tilted more than this is knocked over …
+    knocked_shift: float = 0.05  # … or moved more than this (m)
+    region_margin: float = 0.0  # m the placed object's centre may lie outside the region
+    height_tol: float = 0.02  # m: resting = bottom within this of the placement surface
+
+
+@dataclass
+class PipelineConfig:
+    """One trial: plan → motion → execution → outcome."""
+
+    motion_retries: int = 3  # feasible plans tried (best first) when motion planning fails for one
