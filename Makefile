@@ -32,7 +32,7 @@ syslibs:
 	fi
 
 run: install
-	$(PNP) render scenes/examples/quickstart.yaml --clouds --out results/quickstart.png
+	$(PNP) plan scenes/examples/quickstart.yaml --method joint --out results/quickstart
 
 test: install
 	$(PY) -m pytest -n 2 tests

@@ -155,25 +155,79 @@ def train_grasp(
 @handles_input_errors
 def plan(
     scene: Annotated[Path, typer.Argument(help="Scene YAML file")],
-    method: Annotated[
-        str | None, typer.Option(help="joint, sequential or sampling (default: planning.method)")
-    ] = None,
-    execute: Annotated[bool, typer.Option(help="Execute the plan in PyBullet after planning")] = True,
+    method: Annotated[str | None, typer.Option(help="joint, sequential or sampling (default: planning.method)")] = None,
+    execute: Annotated[
+        bool, typer.Option(help="Execute the plan in PyBullet (OMPL motions, physics); --no-execute plans only")
+    ] = True,
     out_dir: Annotated[
-        Path | None, typer.Option("--out", help="Folder for plan.json and the renders (default: results/plan/...)")
+        Path | None,
+        typer.Option("--out", help="Folder for plan.json, outcome.json, pictures (default: results/plan/...)"),
     ] = None,
+    gui: Annotated[bool, typer.Option(help="Show PyBullet's window while executing (needs a display)")] = False,
     overrides: Overrides = None,
 ) -> None:
-    """Plan one pick and place (sense, SDF, grasp model, the method's optimisation); write plan.json and renders.
+    """Plan one pick and place and execute it in PyBullet: sense, SDF, grasp model, the method's optimisation,
+    OMPL motions, physical execution; write plan.json, outcome.json and pictures (scene, grasp, place, final).
 
-    Exit 0 with a feasible plan, 1 when the method found none (the reason is printed), 2 on bad input.
+    Exit 0 when the object was grasped and placed (with --no-execute: when a feasible plan was found), 1 when a
+    stage failed (the stage and its reason are printed), 2 on bad input.
     """
     from jointpnp_cli import commands
 
     quiet_pybullet()
-    code = commands.plan(scene, method, execute, out_dir, overrides or [], out)
+    code = commands.plan(scene, method, execute, out_dir, overrides or [], out, gui)
     if code:
         raise typer.Exit(code)
+
+
+# ----------------------------------------------------------------------------- benchmark
+
+
+@app.command("benchmark")
+@handles_input_errors
+def benchmark(
+    suite: Annotated[
+        str | None, typer.Option(help="Suite(s), comma-separated (default: unreachable_target,clutter_pack)")
+    ] = None,
+    method: Annotated[
+        str | None, typer.Option(help="Methods, comma-separated (default: joint,sequential,sampling)")
+    ] = None,
+    n_scenes: Annotated[int | None, typer.Option(help="Scenes per suite; beyond the committed ones, generated")] = None,
+    repeats: Annotated[int | None, typer.Option(help="Repeats of every scene × method (default 1)")] = None,
+    workers: Annotated[int | None, typer.Option(help="LocalCluster worker processes (default: CPU count)")] = None,
+    scheduler: Annotated[str | None, typer.Option(help="Address of a running Dask scheduler, tcp://HOST:PORT")] = None,
+    out_dir: Annotated[Path | None, typer.Option("--out", help="Run folder (default: results/benchmark/...)")] = None,
+    resume: Annotated[Path | None, typer.Option(help="Continue the run in this folder (its rows are kept)")] = None,
+    timeout: Annotated[
+        float | None, typer.Option(help="Seconds per trial before a timeout row (default 900; 0: none)")
+    ] = None,
+    trial_fn: Annotated[str | None, typer.Option(hidden=True, help="module:function of the trial (tests)")] = None,
+    overrides: Overrides = None,
+) -> None:
+    """Run the suite × scene × method × repeat grid on Dask, one trials.csv row per trial, then the report.
+
+    Ctrl-C keeps the rows written; `--resume DIR` runs only the trials without a row.
+    """
+    from jointpnp_cli.bench.command import BenchmarkArgs
+    from jointpnp_cli.bench.command import benchmark as run_benchmark
+
+    quiet_pybullet()
+    args = BenchmarkArgs(
+        suite, method, n_scenes, repeats, workers, scheduler, out_dir, resume, timeout, trial_fn, tuple(overrides or ())
+    )
+    try:
+        run_benchmark(args, out)
+    except KeyboardInterrupt:
+        raise typer.Exit(130) from None
+
+
+@app.command("report")
+@handles_input_errors
+def report(run_dir: Annotated[Path, typer.Argument(help="A benchmark run folder (with trials.csv)")]) -> None:
+    """Write summary.csv, summary.md (Wilson intervals, McNemar tests, the paper's numbers) and plots/."""
+    from jointpnp_cli.bench.command import report as write_report
+
+    write_report(run_dir, out)
 
 
 def main() -> None:

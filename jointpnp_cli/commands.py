@@ -132,30 +132,61 @@ def side_grasp_palm(center: np.ndarray, dims: np.ndarray, gap: float = 0.02) -> 
 
 
 def plan(
-    scene_path: Path, method: str | None, execute: bool, out_dir: Path | None, overrides: list[str], console: Console
+    scene_path: Path,
+    method: str | None,
+    execute: bool,
+    out_dir: Path | None,
+    overrides: list[str],
+    console: Console,
+    gui: bool = False,
 ) -> int:
-    """`pnp plan`: plan one scene, print the summary, write the files; returns the exit code (0 feasible, 1 not)."""
-    from jointpnp_cli.perception import SensingError
-    from jointpnp_cli.planning.methods import get_method
-    from jointpnp_cli.planning.plan import default_out_dir, print_summary, run_plan
+    """`pnp plan`: plan one scene (and by default execute it), print the summary, write the files.
 
-    cfg = compose(overrides)
+    Returns the exit code: planning only, 0 with a feasible plan and 1 without; executed, 0 when the object was
+    grasped and placed, 1 otherwise (the failing stage and its reason are printed)."""
+    from jointpnp_cli.planning.methods import get_method
+    from jointpnp_cli.planning.plan import default_out_dir
+
+    cfg = compose(overrides + (["sim.gui=true"] if gui else []))
     scene = load_scene(scene_path)
     name = method or cfg.planning.method
     get_method(name)
     folder = out_dir or default_out_dir(scene)
+    return (_plan_and_execute if execute else _plan_only)(scene, name, cfg, folder, console)
+
+
+def _plan_only(scene: SceneSpec, method: str, cfg: Config, folder: Path, console: Console) -> int:
+    from jointpnp_cli.perception import SensingError
+    from jointpnp_cli.planning.plan import print_summary, run_plan
+
     try:
-        result, paths = run_plan(scene, name, cfg, folder)
+        result, paths = run_plan(scene, method, cfg, folder)
     except SensingError as exc:
         console.print(f"[bold red]no plan[/]: sensing failed: {exc}", highlight=False)
         return 1
     print_summary(result, console)
-    if execute:
-        console.print("[yellow]note:[/] execution in PyBullet is not available yet; planned only (--no-execute)")
     for path in paths:
         console.print(f"wrote {path}")
     if not result.feasible:
         console.print(f"[bold red]no feasible plan[/] ({result.status}): {result.reason}", highlight=False)
+        return 1
+    return 0
+
+
+def _plan_and_execute(scene: SceneSpec, method: str, cfg: Config, folder: Path, console: Console) -> int:
+    from jointpnp_cli.pipeline import print_outcome, trial
+    from jointpnp_cli.planning.plan import print_summary
+
+    with console.status(f"planning and executing {scene.name} with {method} …"):
+        result = trial(scene, method, cfg, cfg.seed, folder)
+    if result.plan is not None:
+        print_summary(result.plan, console)
+    print_outcome(result, console)
+    for path in result.files:
+        console.print(f"wrote {path}")
+    rec = result.record
+    if not (rec.grasp_success and rec.place_success):
+        console.print(f"[bold red]failed[/] at {rec.failure_stage}: {rec.failure_reason}", highlight=False)
         return 1
     return 0
 

@@ -13,6 +13,7 @@ whatever the working dtype (far below the 1e-5 m agreement with PyBullet that th
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -92,7 +93,7 @@ class ArmKinematics:
         device: torch.device | str = "cpu",
         dtype: torch.dtype = torch.float64,
     ) -> None:
-        chain = pk.build_serial_chain_from_urdf(Path(urdf_path).read_bytes(), PALM_LINK, BASE_LINK)
+        chain = pk.build_serial_chain_from_urdf(_without_contact(Path(urdf_path).read_text()), PALM_LINK, BASE_LINK)
         self.chain = chain.to(dtype=dtype, device=device)
         if tuple(self.chain.get_joint_parameter_names()) != ARM_JOINTS:
             raise ValueError(f"{urdf_path}: chain joints {self.chain.get_joint_parameter_names()} != {ARM_JOINTS}")
@@ -269,3 +270,9 @@ def _within(err: Tensor, tol: tuple[float, float]) -> Tensor:
 def _solved(err: Tensor, tol: tuple[float, float], n_seeds: int) -> Tensor:
     """Bool ``[N]``, error norms ``[N, 2]`` in groups of ``n_seeds``: some row of the group is in ``tol``."""
     return _within(err, tol).reshape(-1, n_seeds).any(-1).repeat_interleave(n_seeds)
+
+
+def _without_contact(urdf: str) -> str:
+    """The URDF without PyBullet's ``<contact>`` extension (kinematics does not need it, and the parser of
+    pytorch-kinematics prints a warning per element)."""
+    return re.sub(r"<contact>.*?</contact>", "", urdf, flags=re.DOTALL)

@@ -37,7 +37,7 @@ from jointpnp_cli.planning.init import (
     sample_grasps,
 )
 from jointpnp_cli.planning.problem import N_ARM, GraspScorer, PickPlaceProblem, PlanScene, Stage
-from jointpnp_cli.planning.solver import SolveResult, SolveStatus, solve
+from jointpnp_cli.planning.solver import SolveResult, SolveStatus, solve, solve_ranked
 
 SCREEN_TOL = 1e-2  # sampling: pairs within this violation are ranked by cost first
 
@@ -95,6 +95,7 @@ class MethodResult:
     n_inits: int = 0
     iterations: int = 0
     stages: dict[str, str] = field(default_factory=dict)
+    alternatives: tuple[np.ndarray, ...] = ()
 
     @property
     def feasible(self) -> bool:
@@ -127,7 +128,7 @@ def report_many(ctx: PlanContext, xs: np.ndarray, chunk: int = 64) -> list[TermR
     return out
 
 
-def _verdict(ctx: PlanContext, x: np.ndarray, reason: str = "") -> tuple[str, str, TermReport]:
+def verdict(ctx: PlanContext, x: np.ndarray, reason: str = "") -> tuple[str, str, TermReport]:
     """Status and reason of a final ``x`` judged on the joint terms."""
     rep = report(ctx, x)
     if not np.all(np.isfinite(x)) or not math.isfinite(rep.max_violation):
@@ -182,11 +183,15 @@ def _by_cost(ctx: PlanContext, xs: np.ndarray, fixed_grasp: bool = False) -> tup
     return xs[order], [reps[i] for i in order]
 
 
-def _finish(ctx: PlanContext, res: SolveResult, prob: PickPlaceProblem, t_init: float, n: int) -> MethodResult:
+def _finish(
+    ctx: PlanContext, ranked: tuple[SolveResult, list[SolveResult]], prob: PickPlaceProblem, t_init: float, n: int
+) -> MethodResult:
+    res, others = ranked
     x = prob.full(res.x)
-    status, reason, rep = _verdict(ctx, x, res.message)
+    status, reason, rep = verdict(ctx, x, res.message)
+    alternatives = tuple(prob.full(r.x) for r in others)
     return MethodResult(x, status, reason, rep, t_init, res.wall_time_s, n, res.outer_iterations,
-                        {prob.stage.value: res.status.value})  # fmt: skip
+                        {prob.stage.value: res.status.value}, alternatives)  # fmt: skip
 
 
 # ----------------------------------------------------------------------------- the methods
@@ -205,7 +210,7 @@ def joint(ctx: PlanContext) -> MethodResult:
     xs = _by_cost(ctx, xs)[0][: pl.n_inits]
     t_init = time.perf_counter() - start
     prob = ctx.problem(Stage.JOINT)
-    return _finish(ctx, solve(prob, xs, pl.solver, str(ctx.device)), prob, t_init, len(xs))
+    return _finish(ctx, solve_ranked(prob, xs, pl.solver, str(ctx.device)), prob, t_init, len(xs))
 
 
 def sequential(ctx: PlanContext) -> MethodResult:
@@ -231,11 +236,11 @@ def sequential(ctx: PlanContext) -> MethodResult:
         reason = "no feasible place init for the grasp chosen first"
         return _failed(SolveStatus.NO_INIT, reason, t_init, first.wall_time_s, **_counts(len(x0), first, stages))
     pprob = ctx.problem(Stage.PLACE, fixed_grasp=(q_grasp, preshape))
-    second = solve(pprob, places.q.cpu().numpy(), pl.solver, str(ctx.device))
-    out = _finish(ctx, second, pprob, t_init, len(x0) + len(places))
+    ranked = solve_ranked(pprob, places.q.cpu().numpy(), pl.solver, str(ctx.device))
+    second, out = ranked[0], _finish(ctx, ranked, pprob, t_init, len(x0) + len(places))
     return MethodResult(out.x, out.status, out.reason, out.report, t_init, first.wall_time_s + second.wall_time_s,
                         out.n_inits, first.outer_iterations + second.outer_iterations,
-                        stages | {"place": second.status.value})  # fmt: skip
+                        stages | {"place": second.status.value}, out.alternatives)  # fmt: skip
 
 
 def _counts(n: int, res: SolveResult, stages: dict[str, str]) -> dict[str, object]:
@@ -279,9 +284,10 @@ def _feasible_first(ctx: PlanContext, grasps: GraspSamples) -> GraspSamples:
 
 
 def _refine_best(ctx: PlanContext, xs: np.ndarray, reps: list[TermReport], t_init: float, n_pairs: int) -> MethodResult:
-    """Refine each pair's q_place (grasp fixed) inside its trust box; keep the best feasible (else least violating)."""
+    """Refine each pair's q_place (grasp fixed) inside its trust box; keep the best feasible (else least violating),
+    the other feasible ones as alternatives."""
     pl, start = ctx.cfg.planning, time.perf_counter()
-    best: tuple[tuple[bool, float], np.ndarray] | None = None
+    ranked: list[tuple[tuple[bool, float], int, np.ndarray]] = []
     iterations = 0
     for x, rep in zip(xs, reps, strict=True):
         lo, hi = ctx.problem(Stage.PLACE, fixed_grasp=(x[N_ARM:-1], float(x[-1]))).bounds
@@ -289,15 +295,20 @@ def _refine_best(ctx: PlanContext, xs: np.ndarray, reps: list[TermReport], t_ini
         prob = ctx.problem(Stage.PLACE, fixed_grasp=(x[N_ARM:-1], float(x[-1])), place_bounds=box)
         res = solve(prob, x[None, :N_ARM], pl.solver, str(ctx.device))
         iterations += res.outer_iterations
-        for cand, r in ((prob.full(res.x), None), (x, rep)):
-            r = r or report(ctx, cand)
-            key = (r.max_violation > pl.solver.tol, r.cost if r.max_violation <= pl.solver.tol else r.max_violation)
-            if best is None or key < best[0]:
-                best = (key, cand)
-    assert best is not None
-    status, reason, rep = _verdict(ctx, best[1])
-    return MethodResult(best[1], status, reason, rep, t_init, time.perf_counter() - start, n_pairs, iterations,
-                        {"refine": status})  # fmt: skip
+        pair = [(prob.full(res.x), report(ctx, prob.full(res.x))), (x, rep)]
+        r, cand = min(((_rank_key(r, pl.solver.tol), c) for c, r in pair), key=lambda kc: kc[0])
+        ranked.append((r, len(ranked), cand))
+    ranked.sort(key=lambda t: (t[0], t[1]))
+    best = ranked[0][2]
+    status, reason, rep = verdict(ctx, best)
+    others = tuple(c for key, _, c in ranked[1:] if not key[0])
+    return MethodResult(best, status, reason, rep, t_init, time.perf_counter() - start, n_pairs, iterations,
+                        {"refine": status}, others)  # fmt: skip
+
+
+def _rank_key(r: TermReport, tol: float) -> tuple[bool, float]:
+    """Feasible first by cost, then the rest by violation."""
+    return r.max_violation > tol, r.cost if r.max_violation <= tol else r.max_violation
 
 
 METHODS: dict[str, Method] = {"joint": joint, "sequential": sequential, "sampling": sampling}

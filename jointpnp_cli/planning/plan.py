@@ -27,7 +27,7 @@ from jointpnp_cli.hand_geometry import make_hand_geometry
 from jointpnp_cli.kinematics import ArmKinematics
 from jointpnp_cli.perception import Observation, object_frame, sense, voxel_downsample
 from jointpnp_cli.planning.costs import from_scene
-from jointpnp_cli.planning.methods import MethodResult, PlanContext, get_method
+from jointpnp_cli.planning.methods import MethodResult, PlanContext, get_method, verdict
 from jointpnp_cli.planning.problem import GraspScorer, PlanScene, grasp_vector, invert
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.scene_sdf import SceneSDF, TablePlane
@@ -43,7 +43,9 @@ class PickPlacePlan:
     ``object_pick`` the sensed object frame, ``object_place`` the planned one (the rigid-grasp coupling);
     ``grasp_probability`` F, ``placement_likelihood`` G = exp(−αH), ``task_cost`` H (m²·…); ``costs`` and
     ``violations`` per term (the joint problem's), ``max_violation``; ``status`` feasible | infeasible |
-    no_init | nan | error and ``reason``; ``times`` per stage (s).
+    no_init | nan | error and ``reason``; ``times`` per stage (s); ``alternatives``: the method's other feasible
+    solutions as plans, best first (at most ``pipeline.motion_retries − 1``), to try when this one cannot be
+    executed.
     """
 
     scene: str
@@ -70,14 +72,21 @@ class PickPlacePlan:
     n_inits: int = 0
     stages: dict[str, str] = field(default_factory=dict)
     times: dict[str, float] = field(default_factory=dict)
+    alternatives: tuple[PickPlacePlan, ...] = ()
 
     @property
     def feasible(self) -> bool:
         return self.status == "feasible"
 
+    def candidates(self) -> tuple[PickPlacePlan, ...]:
+        """This plan and its feasible alternatives, best first (empty when infeasible)."""
+        return (self, *self.alternatives) if self.feasible else ()
+
     def to_json(self) -> dict[str, Any]:
-        """A JSON-ready dict (arrays as nested lists)."""
-        return {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in asdict(self).items()}
+        """A JSON-ready dict (arrays as nested lists); alternatives are counted, not written."""
+        out = {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in asdict(self).items()}
+        out.pop("alternatives")
+        return out | {"n_alternatives": len(self.alternatives)}
 
 
 # ----------------------------------------------------------------------------- building the problem's scene
@@ -189,7 +198,16 @@ def plan_observed(
     result = run(ctx)
     times |= {"init": result.init_time_s, "solve": result.solve_time_s}
     times["plan"] = sum(times[k] for k in ("sdf", "grasp_model", "init", "solve"))
-    return to_plan(scene, method, seed, ctx, result, times)
+    plan = to_plan(scene, method, seed, ctx, result, times)
+    extra = result.alternatives[: max(cfg.pipeline.motion_retries - 1, 0)] if plan.feasible else ()
+    others = (to_plan(scene, method, seed, ctx, _alternative(ctx, result, x), times) for x in extra)
+    return replace(plan, alternatives=tuple(p for p in others if p.feasible))
+
+
+def _alternative(ctx: PlanContext, result: MethodResult, x: np.ndarray) -> MethodResult:
+    """``result`` with ``x`` as its solution, judged on the joint terms again."""
+    status, reason, rep = verdict(ctx, x)
+    return replace(result, x=x, status=status, reason=reason, report=rep, alternatives=())
 
 
 def to_plan(

@@ -198,6 +198,20 @@ def solve_each(
     return [_result(problem, r, cfg, dev) for r in runs]
 
 
+def solve_ranked(
+    problem: Problem, x0s: np.ndarray | Sequence[np.ndarray], cfg: SolverConfig | None = None, device: str = "cpu"
+) -> tuple[SolveResult, list[SolveResult]]:
+    """:func:`solve` and the other feasible results, lowest f first (the next plans to try when one cannot be
+    executed, e.g. no collision-free motion to it)."""
+    start = time.perf_counter()
+    results = solve_each(problem, x0s, cfg, device)
+    if not results:
+        return solve(problem, x0s, cfg, device), []
+    best = best_result(results)
+    others = sorted((r for r in results if r.feasible and r is not best), key=lambda r: r.f)
+    return replace(best, wall_time_s=time.perf_counter() - start), others
+
+
 def best_result(results: Sequence[SolveResult]) -> SolveResult:
     """Lowest f among the feasible results, else the lowest max violation (ties: the first); NaN/error last."""
     finite = [r for r in results if r.status in (SolveStatus.FEASIBLE, SolveStatus.INFEASIBLE)]

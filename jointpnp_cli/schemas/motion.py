@@ -30,7 +30,8 @@ class MotionConfig:
 class ExecutionConfig:
     """Joint position control along the planned paths at the physics rate; the hand by :mod:`sim.hand`."""
 
-    joint_speed: float = 0.8  # rad/s, the fastest joint along free segments
+    joint_speed: float = 0.4  # rad/s peak of the fastest joint (the paper: MoveIt velocity scaling 0.2, ≈ 0.3 rad/s);
+    # at 0.8 a fingertip top grasp of a tall 0.5 kg box swung 19° in the hand during the transfer and fell over
     straight_speed: float = 0.05  # m/s along straight segments (approach, lift, descent, retract)
     arm_force_scale: float = 1.0  # × the URDF torque limits as motor forces
     position_gain: float = 0.3

@@ -53,6 +53,7 @@ class PhysicsConfig:
 
 @dataclass
 class SimConfig:
+    gui: bool = False  # the trial's world in PyBullet's GUI window (falls back to headless without a display)
     camera: CameraConfig = field(default_factory=CameraConfig)
     render: RenderConfig = field(default_factory=RenderConfig)
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)

@@ -40,7 +40,11 @@ with quiet_c_output():
     from pybullet_utils.bullet_client import BulletClient
 
 
-def connect() -> BulletClient:
-    """A new headless (DIRECT) PyBullet client."""
+def connect(gui: bool = False) -> BulletClient:
+    """A new headless (DIRECT) PyBullet client; with ``gui``, PyBullet's window when a display exists (one per
+    process), else a warning and a headless client."""
+    if gui and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        print("warning: no display (DISPLAY unset): running headless", file=sys.stderr)
+        gui = False
     with quiet_c_output():
-        return BulletClient(connection_mode=pybullet.DIRECT)
+        return BulletClient(connection_mode=pybullet.GUI if gui else pybullet.DIRECT)

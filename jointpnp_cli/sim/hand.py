@@ -1,4 +1,4 @@
-"""Hand actuation in PyBullet: preshape, close with a force limit, passive distals, open, finger contacts.
+"""Hand actuation in PyBullet: preshape, close with a force limit, passive distals, open; state and contacts.
 
 :class:`HandController` drives the Reflex-like hand of any body that carries its joints (the arm + hand of
 ``ARM_URDF`` or the floating ``HAND_URDF``), with the measured friction-grasp setting V4 of
@@ -11,6 +11,10 @@
   and a weak torsion spring −k·q (k = 0.05 N·m/rad) is applied by TORQUE_CONTROL before *every* step
   (PyBullet clears joint torques after each step, so :meth:`HandController.pre_step` must run each time);
 * lateral/spinning friction, contact stiffness and damping of every hand link from :class:`PhysicsConfig`.
+
+Queries: :meth:`HandController.state` (last command and joint angles, a :class:`HandState`),
+:meth:`~HandController.finger_contacts` / :meth:`~HandController.hand_contacts` (links touching a body after the
+last step), :meth:`~HandController.holds` (≥ 2 finger links on it) and :meth:`~HandController.touches`.
 
 :class:`FloatingHand` is the hand alone, held by a JOINT_FIXED constraint to the world (maxForce 300 N,
 gravity on), moved by changing the constraint's target every step. Pitfall handled here: PyBullet's base
@@ -52,6 +56,21 @@ class HandSettings:
     mount_force: float = 300.0  # N, the floating hand's fixed constraint
 
 
+@dataclass(frozen=True)
+class HandState:
+    """A snapshot of the hand: ``command`` is the last finger command (``open`` | ``closed``); joint angles in
+    rad: ``preshape`` (2,) swivels, ``proximal`` (3,) and ``distal`` (3,) for fingers 1, 2 and the thumb."""
+
+    command: str
+    preshape: np.ndarray
+    proximal: np.ndarray
+    distal: np.ndarray
+
+    @property
+    def closed(self) -> bool:
+        return self.command == "closed"
+
+
 def _joint_tables(client: Any, body: int) -> tuple[dict[str, int], dict[str, int]]:
     """(joint name → index, link name → index) of ``body``; the base link is index −1."""
     joints, links = {}, {client.getBodyInfo(body)[0].decode(): -1}
@@ -60,6 +79,11 @@ def _joint_tables(client: Any, body: int) -> tuple[dict[str, int], dict[str, int
         joints[info[1].decode()] = j
         links[info[12].decode()] = j
     return joints, links
+
+
+def link_index(client: Any, body: int, name: str) -> int:
+    """PyBullet link index of link ``name`` of ``body`` (−1 for the base link); KeyError if there is none."""
+    return _joint_tables(client, body)[1][name]
 
 
 class HandController:
@@ -74,7 +98,9 @@ class HandController:
         self.distal_joints = [joints[n] for n in robot.DISTAL_JOINTS]
         self.finger_links: dict[int, str] = {links[n]: n for n in (*robot.PROXIMAL_LINKS, *robot.DISTAL_LINKS)}
         self.hand_links = [links[n] for n in robot.HAND_LINKS if n in links]
+        self._link_names = {links[n]: n for n in robot.HAND_LINKS if n in links}
         self.preshape = 0.0
+        self.command = "open"  # the last finger command: open | closed
         self._joint_states = client.getJointStates  # bound once: BulletClient's attribute lookup is slow
         self._motor_array = client.setJointMotorControlArray
         self.apply_contact_settings()
@@ -121,11 +147,13 @@ class HandController:
         """Start closing: proximals to ``close_target`` with the ``close_force`` limit (stays commanded)."""
         s = self.settings
         self._proximals(s.close_target, s.close_force, s.close_velocity)
+        self.command = "closed"
 
     def open(self) -> None:
         """Open the proximals (to ``open_target``); the distals follow by their springs."""
         s = self.settings
         self._proximals(s.open_target, s.open_force, s.open_velocity)
+        self.command = "open"
 
     def release_distals(self) -> None:
         """Turn the distal motors off (a tiny velocity-motor force that acts as joint friction)."""
@@ -152,6 +180,21 @@ class HandController:
         """
         points = self.client.getContactPoints(bodyA=self.body, bodyB=other)
         return tuple(sorted({self.finger_links[p[3]] for p in points if p[3] in self.finger_links}))
+
+    def hand_contacts(self, other: int) -> tuple[str, ...]:
+        """Names of every hand link (shell, palm, swivels, fingers) now touching body ``other``, sorted
+        (contact points of the last ``stepSimulation``)."""
+        points = self.client.getContactPoints(bodyA=self.body, bodyB=other)
+        return tuple(sorted({self._link_names[p[3]] for p in points if p[3] in self._link_names}))
+
+    def holds(self, other: int, min_links: int = 2) -> bool:
+        """Whether at least ``min_links`` finger links touch body ``other`` (the grasp criterion)."""
+        return len(self.finger_contacts(other)) >= min_links
+
+    def state(self) -> HandState:
+        """The hand's command and joint angles now (see :class:`HandState`)."""
+        angles = self.joint_positions()
+        return HandState(self.command, angles["preshape"], angles["proximal"], angles["distal"])
 
     def touches(self, other: int, margin: float = 0.0) -> bool:
         """Whether any hand link is within ``margin`` m of body ``other`` (closest points, no stepping)."""

@@ -43,7 +43,7 @@ class World:
     @classmethod
     def build(cls, scene: SceneSpec, cfg: Config, robot: bool = True, settle: bool = True) -> World:
         """Build ``scene``; with ``settle``, step physics until everything is at rest."""
-        world = cls(scene, cfg, connect())
+        world = cls(scene, cfg, connect(cfg.sim.gui))
         world._setup_physics(cfg.sim.physics)
         world._add_floor()
         for table in scene.tables:

@@ -1,0 +1,221 @@
+"""`pnp benchmark` and `pnp report`, behind the thin Typer layer of ``cli.py``.
+
+A new run composes the config from the overrides, picks the scenes, writes ``config.yaml``, the scene copies and
+``manifest.json`` into its folder, then runs the grid and the report. ``--resume DIR`` reuses that folder's
+spec, config and scenes, so the resumed grid is exactly the interrupted one; options that would change it are
+refused (exit 2), only the cluster (``--workers``, ``--scheduler``) may differ.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from omegaconf import OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+from rich.console import Console
+
+from jointpnp_cli.bench.manifest import (
+    CONFIG,
+    TRIALS,
+    BenchmarkSpec,
+    default_run_dir,
+    new_manifest,
+    now,
+    read_manifest,
+    write_manifest,
+)
+from jointpnp_cli.bench.runner import dask_client, run_grid, trial_grid
+from jointpnp_cli.bench.scenes import PAPER_SUITES, load_run_scenes, save_run_scenes, suite_scenes
+from jointpnp_cli.bench.worker import DEFAULT_TRIAL_FN, resolve
+from jointpnp_cli.config import PLANNING_METHODS, Config, compose, to_config, to_yaml
+from jointpnp_cli.errors import InputError
+from jointpnp_cli.scene.spec import SceneSpec
+
+DEFAULT_TIMEOUT_S = 900.0
+
+
+@dataclass(frozen=True)
+class BenchmarkArgs:
+    """The command line of `pnp benchmark` (None: not given)."""
+
+    suite: str | None = None
+    method: str | None = None
+    n_scenes: int | None = None
+    repeats: int | None = None
+    workers: int | None = None
+    scheduler: str | None = None
+    out_dir: Path | None = None
+    resume: Path | None = None
+    timeout_s: float | None = None
+    trial_fn: str | None = None
+    overrides: tuple[str, ...] = ()
+
+
+def _names(value: str | None, default: tuple[str, ...], allowed: tuple[str, ...], option: str) -> tuple[str, ...]:
+    if value is None:
+        return default
+    names = _split(value) or ()
+    bad = [n for n in names if n not in allowed]
+    if bad or not names:
+        raise InputError.single(option, option.lstrip("-"), "a comma list of " + ", ".join(allowed), value)
+    return names
+
+
+def _positive(value: int | None, option: str) -> None:
+    if value is not None and value < 1:
+        raise InputError.single(option, option.lstrip("-"), "a positive whole number", str(value))
+
+
+def spec_from_args(args: BenchmarkArgs) -> BenchmarkSpec:
+    """The spec of a new run from its command line, checked."""
+    from jointpnp_cli.scene.generate import SUITES
+
+    for value, option in ((args.n_scenes, "--n-scenes"), (args.repeats, "--repeats"), (args.workers, "--workers")):
+        _positive(value, option)
+    timeout = DEFAULT_TIMEOUT_S if args.timeout_s is None else args.timeout_s
+    if timeout < 0:
+        raise InputError.single("--timeout", "timeout", "seconds ≥ 0 (0: no limit)", str(timeout))
+    return BenchmarkSpec(
+        suites=_names(args.suite, PAPER_SUITES, SUITES, "--suite"),
+        methods=_names(args.method, PLANNING_METHODS, PLANNING_METHODS, "--method"),
+        n_scenes=args.n_scenes,
+        repeats=args.repeats or 1,
+        timeout_s=timeout or None,
+        overrides=args.overrides,
+        trial_fn=args.trial_fn or DEFAULT_TRIAL_FN,
+    )
+
+
+def check_trial_fn(path: str) -> None:
+    """Fail early (exit 2) when the trial function cannot be imported, rather than with a grid of error rows."""
+    try:
+        resolve(path)
+    except (ImportError, AttributeError, ValueError, TypeError) as exc:
+        raise InputError.single("--trial-fn", "trial function", "an importable 'module:function'", str(exc)) from None
+
+
+@dataclass(frozen=True)
+class Run:
+    """A run folder ready to go: its spec, config, scenes and manifest."""
+
+    run_dir: Path
+    spec: BenchmarkSpec
+    cfg: Config
+    scenes: dict[str, list[SceneSpec]]
+    manifest: dict[str, Any]
+
+
+def new_run(args: BenchmarkArgs, console: Console) -> Run:
+    """Compose the config, choose the scenes, write ``config.yaml``, the scenes and ``manifest.json``."""
+    from jointpnp_cli.bench.runner import trial_seed
+
+    spec = spec_from_args(args)
+    cfg = compose(list(spec.overrides))
+    run_dir = args.out_dir or default_run_dir(spec.suites)
+    if (run_dir / TRIALS).exists() or (run_dir / CONFIG).exists():
+        raise InputError.single(str(run_dir), "--out", "a folder without a run (use --resume to continue one)")
+    check_trial_fn(spec.trial_fn)
+    chosen = {suite: suite_scenes(suite, spec.n_scenes, cfg) for suite in spec.suites}
+    run_dir.mkdir(parents=True, exist_ok=True)
+    (run_dir / CONFIG).write_text(to_yaml(cfg), encoding="utf-8")
+    entries = save_run_scenes(run_dir, chosen)
+    seeds = {
+        suite: {s.name: [trial_seed(cfg.seed, suite, s.name, r) for r in range(spec.repeats)] for s, _ in items}
+        for suite, items in chosen.items()
+    }
+    expected = sum(len(v) for v in chosen.values()) * len(spec.methods) * spec.repeats
+    seed_info = {"config_seed": cfg.seed, "scene_seed": cfg.scenes.seed, "trials": seeds}
+    manifest = new_manifest(spec, seed_info, entries, expected)
+    write_manifest(run_dir, manifest)
+    generated = sum(1 for items in chosen.values() for _, src in items if src == "generated")
+    if generated:
+        console.print(f"generated {generated} scenes beyond the committed ones (suite seed {cfg.scenes.seed})")
+    return Run(run_dir, spec, cfg, load_run_scenes(run_dir, entries), manifest)
+
+
+def _split(value: str | None) -> tuple[str, ...] | None:
+    return None if value is None else tuple(dict.fromkeys(n.strip() for n in value.split(",") if n.strip()))
+
+
+def _same(given: Any, kept: Any, option: str) -> None:
+    """A resumed run keeps its grid: an option given again must repeat the run's own value."""
+    if given is not None and given != kept:
+        expected = f"the resumed run's own value {kept!r} (or leave it out)"
+        raise InputError.single(option, option.lstrip("-"), expected, str(given))
+
+
+def _load_config(run_dir: Path) -> Config:
+    from jointpnp_cli.config import Config as Schema
+
+    path = run_dir / CONFIG
+    try:
+        return to_config(OmegaConf.merge(OmegaConf.structured(Schema), OmegaConf.load(path)))  # type: ignore[arg-type]
+    except (OSError, OmegaConfBaseException) as exc:
+        raise InputError.single(str(path), "config", "the run's resolved configuration", str(exc)) from None
+
+
+def resume_run(args: BenchmarkArgs) -> Run:
+    """Reopen ``args.resume``: its manifest's spec, its ``config.yaml`` and its scene copies."""
+    run_dir = Path(args.resume or ".")
+    manifest = read_manifest(run_dir)
+    if manifest is None or "spec" not in manifest:
+        raise InputError.single(str(run_dir), "--resume", "a benchmark run folder with manifest.json", "none found")
+    spec = BenchmarkSpec.from_json(manifest["spec"])
+    if args.overrides:
+        expected = "none: a resumed run keeps its config.yaml"
+        raise InputError.single("overrides", "overrides", expected, " ".join(args.overrides))
+    _same(args.out_dir, run_dir, "--out")
+    _same(_split(args.suite), spec.suites, "--suite")
+    _same(_split(args.method), spec.methods, "--method")
+    _same(args.n_scenes, spec.n_scenes, "--n-scenes")
+    _same(args.repeats, spec.repeats, "--repeats")
+    _same(args.timeout_s, spec.timeout_s or 0.0, "--timeout")
+    _same(args.trial_fn, spec.trial_fn, "--trial-fn")
+    check_trial_fn(spec.trial_fn)
+    return Run(run_dir, spec, _load_config(run_dir), load_run_scenes(run_dir, manifest["scenes"]), manifest)
+
+
+def benchmark(args: BenchmarkArgs, console: Console) -> Path:
+    """`pnp benchmark`: run (or resume) the grid, then write the report; returns the run folder."""
+    _positive(args.workers, "--workers")
+    run = resume_run(args) if args.resume is not None else new_run(args, console)
+    spec = run.spec
+    tasks = trial_grid(run.scenes, spec.methods, spec.repeats, run.cfg, run.run_dir, spec.trial_fn, spec.timeout_s)
+    workers = args.workers or os.cpu_count() or 1
+    cluster = args.scheduler or f"LocalCluster({workers} workers)"
+    console.print(f"benchmark → {run.run_dir}: {len(tasks)} trials on {cluster}", highlight=False)
+    session: dict[str, Any] = {"started": now(), "cluster": cluster, "finished": None}
+    run.manifest["sessions"].append(session)
+    write_manifest(run.run_dir, run.manifest)
+    try:
+        with dask_client(workers, args.scheduler) as client:
+            result = run_grid(tasks, run.run_dir / TRIALS, client, console)
+    except KeyboardInterrupt:
+        session.update(finished=now(), interrupted=True)
+        write_manifest(run.run_dir, run.manifest)
+        console.print(
+            f"interrupted: the rows written stay; continue with `pnp benchmark --resume {run.run_dir}`", soft_wrap=True
+        )
+        raise
+    session.update(finished=now(), written=result.written, already=result.already, missing=result.missing)
+    if result.missing == 0:
+        run.manifest["finished"] = session["finished"]
+    write_manifest(run.run_dir, run.manifest)
+    console.print(f"{result.written} trials written ({result.already} already there)", highlight=False)
+    report(run.run_dir, console)
+    return run.run_dir
+
+
+def report(run_dir: Path, console: Console) -> list[Path]:
+    """`pnp report DIR`: ``summary.csv``, ``summary.md`` and ``plots/`` from the run's files."""
+    from jointpnp_cli.bench.report import write_report
+
+    if not (run_dir / TRIALS).is_file():
+        raise InputError.single(str(run_dir), "trials.csv", "a benchmark run folder with trials.csv", "none found")
+    paths = write_report(run_dir)
+    for path in paths:
+        console.print(f"wrote {path}", highlight=False)
+    return paths

@@ -1,0 +1,222 @@
+"""The benchmark report, from a run folder's files only (``trials.csv``, ``manifest.json``, ``trials/*/final.png``).
+
+Writes ``summary.csv`` (DESIGN §7 columns, then counts of timeout/error rows and total-time statistics),
+``paired.csv`` (exact McNemar tests), ``summary.md`` (every table, with the paper's numbers beside ours) and the
+figures in ``plots/``. Every row counts: a ``timeout`` or ``error`` trial is a failed trial of its method (the
+report lists how many there were). Times ignore trials whose stage did not run (NaN).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from jointpnp_cli.bench.manifest import TRIALS, read_manifest
+from jointpnp_cli.bench.stats import PairedTest, Spread, paired_test, spread, wilson_interval
+from jointpnp_cli.bench.trials_csv import read_trials
+from jointpnp_cli.records import TrialRecord
+
+METHOD_ORDER = ("joint", "sequential", "sampling")
+REFERENCE = "joint"
+SUMMARY_COLUMNS = (
+    "suite",
+    "method",
+    "n",
+    "grasp_success_rate",
+    "grasp_ci_low",
+    "grasp_ci_high",
+    "place_success_rate",
+    "place_ci_low",
+    "place_ci_high",
+    "likelihood_mean",
+    "plan_time_mean_s",
+    "plan_time_sd_s",
+    "plan_time_median_s",
+    "n_timeout",
+    "n_error",
+    "total_time_mean_s",
+    "total_time_sd_s",
+    "total_time_median_s",
+)
+PAIRED_COLUMNS = (
+    "suite",
+    "method",
+    "baseline",
+    "outcome",
+    "n_pairs",
+    "method_only",
+    "baseline_only",
+    "both",
+    "p_value",
+)
+
+
+def ordered(names: set[str] | list[str], first: tuple[str, ...] = METHOD_ORDER) -> list[str]:
+    """``first``'s names in its order, then the rest sorted."""
+    return [n for n in first if n in names] + sorted(set(names) - set(first))
+
+
+@dataclass(frozen=True)
+class MethodSummary:
+    """One suite × method line of the report."""
+
+    suite: str
+    method: str
+    n: int
+    grasps: int
+    places: int
+    likelihood_mean: float
+    plan: Spread
+    total: Spread
+    n_timeout: int
+    n_error: int
+
+    @property
+    def grasp_ci(self) -> tuple[float, float]:
+        return wilson_interval(self.grasps, self.n)
+
+    @property
+    def place_ci(self) -> tuple[float, float]:
+        return wilson_interval(self.places, self.n)
+
+    def row(self) -> dict[str, Any]:
+        """The ``summary.csv`` row."""
+        rate = (lambda k: k / self.n) if self.n else (lambda k: math.nan)
+        return {
+            "suite": self.suite,
+            "method": self.method,
+            "n": self.n,
+            "grasp_success_rate": rate(self.grasps),
+            "grasp_ci_low": self.grasp_ci[0],
+            "grasp_ci_high": self.grasp_ci[1],
+            "place_success_rate": rate(self.places),
+            "place_ci_low": self.place_ci[0],
+            "place_ci_high": self.place_ci[1],
+            "likelihood_mean": self.likelihood_mean,
+            "plan_time_mean_s": self.plan.mean,
+            "plan_time_sd_s": self.plan.sd,
+            "plan_time_median_s": self.plan.median,
+            "n_timeout": self.n_timeout,
+            "n_error": self.n_error,
+            "total_time_mean_s": self.total.mean,
+            "total_time_sd_s": self.total.sd,
+            "total_time_median_s": self.total.median,
+        }
+
+
+def by_suite_method(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> dict[str, dict[str, list[TrialRecord]]]:
+    """Records grouped by suite (in order of first appearance), then method (in :data:`METHOD_ORDER`)."""
+    groups: dict[str, dict[str, list[TrialRecord]]] = {}
+    for r in records:
+        groups.setdefault(r.suite, {}).setdefault(r.method, []).append(r)
+    return {s: {m: ms[m] for m in ordered(list(ms))} for s, ms in groups.items()}
+
+
+def summarize_method(suite: str, method: str, rows: list[TrialRecord]) -> MethodSummary:
+    likelihood = [r.placement_likelihood if r.place_success else 0.0 for r in rows]
+    return MethodSummary(
+        suite=suite,
+        method=method,
+        n=len(rows),
+        grasps=sum(r.grasp_success for r in rows),
+        places=sum(r.place_success for r in rows),
+        likelihood_mean=sum(likelihood) / len(rows) if rows else math.nan,
+        plan=spread(r.plan_time_s for r in rows),
+        total=spread(r.total_time_s for r in rows),
+        n_timeout=sum(r.status == "timeout" for r in rows),
+        n_error=sum(r.status == "error" for r in rows),
+    )
+
+
+def summarize(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> list[MethodSummary]:
+    return [summarize_method(s, m, rows) for s, ms in by_suite_method(records).items() for m, rows in ms.items()]
+
+
+@dataclass(frozen=True)
+class PairedRow:
+    suite: str
+    method: str
+    baseline: str
+    outcome: str  # place_success | grasp_success
+    test: PairedTest
+
+
+def paired_rows(records: tuple[TrialRecord, ...] | list[TrialRecord], reference: str = REFERENCE) -> list[PairedRow]:
+    """Exact McNemar tests of ``reference`` against each other method, on the (scene, repeat) pairs both ran."""
+    out: list[PairedRow] = []
+    for suite, methods in by_suite_method(records).items():
+        if reference not in methods:
+            continue
+        ref = {(r.scene, r.repeat): r for r in methods[reference]}
+        for baseline, rows in methods.items():
+            if baseline == reference:
+                continue
+            other = {(r.scene, r.repeat): r for r in rows}
+            pairs = sorted(set(ref) & set(other))
+            for outcome in ("place_success", "grasp_success"):
+                a = [bool(getattr(ref[p], outcome)) for p in pairs]
+                b = [bool(getattr(other[p], outcome)) for p in pairs]
+                out.append(PairedRow(suite, reference, baseline, outcome, paired_test(a, b)))
+    return out
+
+
+def failure_counts(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> Counter[tuple[str, str, str, str, str]]:
+    """(suite, method, status, failure_stage, failure_reason) → count, over the trials that did not place."""
+    return Counter(
+        (r.suite, r.method, r.status, r.failure_stage or "-", r.failure_reason or "-")
+        for r in records
+        if not r.place_success
+    )
+
+
+def _cell(value: Any) -> str:
+    if isinstance(value, float):
+        return "" if math.isnan(value) else f"{value:.6g}"
+    return str(value)
+
+
+def write_csv(path: Path, columns: tuple[str, ...], rows: list[dict[str, Any]]) -> Path:
+    with path.open("w", newline="", encoding="utf-8") as fh:
+        writer = csv.writer(fh, lineterminator="\n")
+        writer.writerow(columns)
+        writer.writerows([[_cell(row[c]) for c in columns] for row in rows])
+    return path
+
+
+def _paired_dict(p: PairedRow) -> dict[str, Any]:
+    t = p.test
+    return {
+        "suite": p.suite,
+        "method": p.method,
+        "baseline": p.baseline,
+        "outcome": p.outcome,
+        "n_pairs": t.n_pairs,
+        "method_only": t.a_only,
+        "baseline_only": t.b_only,
+        "both": t.both,
+        "p_value": t.p_value,
+    }
+
+
+def write_report(run_dir: Path) -> list[Path]:
+    """Every report file of ``run_dir``; returns their paths."""
+    from jointpnp_cli.bench.plots import write_plots
+    from jointpnp_cli.bench.summary_md import summary_markdown
+
+    run_dir = Path(run_dir)
+    table = read_trials(run_dir / TRIALS)
+    manifest = read_manifest(run_dir)
+    summaries = summarize(table.records)
+    paired = paired_rows(table.records)
+    paths = [
+        write_csv(run_dir / "summary.csv", SUMMARY_COLUMNS, [s.row() for s in summaries]),
+        write_csv(run_dir / "paired.csv", PAIRED_COLUMNS, [_paired_dict(p) for p in paired]),
+    ]
+    md = summary_markdown(run_dir, table, manifest, summaries, paired, failure_counts(table.records))
+    (run_dir / "summary.md").write_text(md, encoding="utf-8")
+    paths.append(run_dir / "summary.md")
+    return paths + write_plots(run_dir, table.records, summaries)

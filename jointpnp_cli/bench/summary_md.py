@@ -1,0 +1,166 @@
+"""``summary.md``: the report's tables in Markdown, ours beside the paper's (:mod:`jointpnp_cli.bench.paper`)."""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from pathlib import Path
+from typing import Any
+
+from jointpnp_cli.bench.paper import PAPER, PaperMethod, PaperSuite
+from jointpnp_cli.bench.report import MethodSummary, PairedRow, ordered
+from jointpnp_cli.bench.stats import Spread, wilson_interval
+from jointpnp_cli.bench.trials_csv import TrialTable
+
+NO = "—"
+
+
+def table(header: list[str], rows: list[list[str]]) -> list[str]:
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    return lines + ["| " + " | ".join(r) + " |" for r in rows]
+
+
+def pct(x: float) -> str:
+    return NO if math.isnan(x) else f"{100 * x:.1f}"
+
+
+def rate(k: int, n: int) -> str:
+    """``k/n = 80.0% [49.0, 94.3]`` (Wilson 95%)."""
+    if n == 0:
+        return NO
+    low, high = wilson_interval(k, n)
+    return f"{k}/{n} = {pct(k / n)}% [{pct(low)}, {pct(high)}]"
+
+
+def seconds(s: Spread) -> tuple[str, str]:
+    """(mean ± sd, median) in seconds."""
+    if s.n == 0:
+        return NO, NO
+    sd = NO if math.isnan(s.sd) else f"{s.sd:.1f}"
+    return f"{s.mean:.1f} ± {sd}", f"{s.median:.1f}"
+
+
+def paper_rate(p: PaperMethod | None, n: int, which: str) -> str:
+    if p is None or not p.ran:
+        return "not run" if p is not None else NO
+    value = getattr(p, which)
+    if value is None:
+        return "bars only"
+    k = round(value * n)
+    low, high = wilson_interval(k, n)
+    return f"{100 * value:.0f}% (≈{k}/{n}) [{pct(low)}, {pct(high)}]"
+
+
+def paper_time(p: PaperMethod | None) -> str:
+    if p is None or not p.ran:
+        return "not run" if p is not None else NO
+    if p.time_mean_s is None:
+        return NO
+    return f"{p.time_mean_s:.1f} ± {p.time_sd_s:.1f}"
+
+
+def _header(run_dir: Path, records: TrialTable, manifest: dict[str, Any] | None) -> list[str]:
+    lines = [f"# Benchmark report: {run_dir.name}", ""]
+    n = len(records.records)
+    if manifest:
+        spec = manifest.get("spec", {})
+        expected = manifest.get("expected_trials")
+        lines += [
+            f"- suites: {', '.join(spec.get('suites', []))}; methods: {', '.join(spec.get('methods', []))}; "
+            f"repeats: {spec.get('repeats')}; trial time limit: {spec.get('timeout_s') or 'none'} s",
+            f"- trials: {n} of {expected}" + ("" if n == expected else " (**incomplete**: resume the run)"),
+            f"- code: {manifest.get('git_commit')}; host: {manifest.get('host', {}).get('hostname')}; "
+            f"started {manifest.get('started')}, finished {manifest.get('finished') or NO}",
+        ]
+    else:
+        lines.append(f"- trials: {n} (no manifest.json: run settings unknown)")
+    if records.skipped:
+        lines.append(f"- {records.skipped} unreadable line(s) of trials.csv skipped")
+    lines += [
+        "- rates: successes/trials = %, [Wilson 95% interval]; every trial counts (timeout and error rows are "
+        "failures of their method); likelihood: mean over trials, 0 for a failed placement",
+        "",
+    ]
+    return lines
+
+
+def _success(summaries: list[MethodSummary], paper: PaperSuite | None) -> list[str]:
+    rows = []
+    for s in summaries:
+        p = paper.methods.get(s.method) if paper else None
+        n = paper.n if paper else 0
+        rows.append(
+            [
+                s.method,
+                str(s.n),
+                rate(s.grasps, s.n),
+                rate(s.places, s.n),
+                f"{s.likelihood_mean:.3f}" if s.n else NO,
+                f"{s.n_timeout} / {s.n_error}",
+                paper_rate(p, n, "place_success"),
+            ]
+        )
+    header = ["method", "n", "grasp success", "place success", "likelihood", "timeout / error", "paper place"]
+    return ["### Success", "", *table(header, rows), ""]
+
+
+def _times(summaries: list[MethodSummary], paper: PaperSuite | None) -> list[str]:
+    rows = []
+    for s in summaries:
+        (pm, pmed), (tm, tmed) = seconds(s.plan), seconds(s.total)
+        p = paper.methods.get(s.method) if paper else None
+        rows.append([s.method, str(s.plan.n), pm, pmed, tm, tmed, paper_time(p)])
+    header = ["method", "timed", "plan mean ± sd", "plan median", "trial mean ± sd", "trial median", "paper run time"]
+    return ["### Run time (s)", "", *table(header, rows), ""]
+
+
+def _paired(paired: list[PairedRow]) -> list[str]:
+    if not paired:
+        return []
+    rows = [
+        [
+            f"{p.method} vs {p.baseline}",
+            p.outcome.replace("_", " "),
+            str(p.test.n_pairs),
+            str(p.test.a_only),
+            str(p.test.b_only),
+            str(p.test.both),
+            f"{p.test.p_value:.4g}",
+        ]
+        for p in paired
+    ]
+    header = ["test", "outcome", "pairs", f"{paired[0].method} only", "baseline only", "both", "p (exact McNemar)"]
+    intro = "Same (scene, repeat) pairs; two-sided exact binomial test on the discordant pairs."
+    return ["### Paired tests", "", intro, "", *table(header, rows), ""]
+
+
+def _failures(suite: str, failures: Counter[tuple[str, str, str, str, str]]) -> list[str]:
+    mine = {k: n for k, n in failures.items() if k[0] == suite}
+    rank = {m: i for i, m in enumerate(ordered([k[1] for k in mine]))}
+    keys = sorted(mine, key=lambda k: (rank[k[1]], -mine[k], k[2:]))
+    rows = [[m, st, stage, reason, str(mine[(s, m, st, stage, reason)])] for s, m, st, stage, reason in keys]
+    if not rows:
+        return []
+    header = ["method", "status", "stage", "reason", "count"]
+    return ["### Failures (trials without a successful placement)", "", *table(header, rows), ""]
+
+
+def summary_markdown(
+    run_dir: Path,
+    records: TrialTable,
+    manifest: dict[str, Any] | None,
+    summaries: list[MethodSummary],
+    paired: list[PairedRow],
+    failures: Counter[tuple[str, str, str, str, str]],
+) -> str:
+    lines = _header(run_dir, records, manifest)
+    for suite in dict.fromkeys(s.suite for s in summaries):
+        mine = [s for s in summaries if s.suite == suite]
+        paper = PAPER.get(suite)
+        lines += [f"## {suite}", ""]
+        lines += _success(mine, paper) + _times(mine, paper)
+        lines += _paired([p for p in paired if p.suite == suite]) + _failures(suite, failures)
+        if paper:
+            lines += [f"Paper: {paper.n} executions per method; {paper.source}. {paper.remarks}", ""]
+    lines += ["Figures: plots/success.png, plots/likelihood.png, plots/runtime.png, plots/executions.png", ""]
+    return "\n".join(lines)

@@ -1,0 +1,58 @@
+"""`pnp plan` end to end with execution and the SHIPPED grasp checkpoint: sense → plan → OMPL motion → physics →
+outcome, for every method on the quickstart scene; and a motion failure becomes a typed trial failure after the
+configured number of plans was tried."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from jointpnp_cli.cli import app
+from jointpnp_cli.config import compose
+from jointpnp_cli.pipeline import trial
+from jointpnp_cli.records import COLUMNS
+from jointpnp_cli.scene.spec import load_scene
+
+QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"
+SMALL = ["sim.render.width=320", "sim.render.height=240"]
+PICTURES = ("scene.png", "grasp.png", "place.png", "final.png")
+runner = CliRunner()
+
+pytestmark = pytest.mark.sim
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", ["joint", "sequential", "sampling"])
+def test_quickstart_is_grasped_and_placed_with_every_method(method: str, tmp_path: Path) -> None:
+    result = runner.invoke(app, ["plan", str(QUICKSTART), "--method", method, "--out", str(tmp_path), *SMALL])
+    assert result.exit_code == 0, result.output
+    outcome = json.loads((tmp_path / "outcome.json").read_text())
+    assert outcome["status"] == "ok"
+    assert outcome["grasp_success"] and outcome["place_success"]
+    assert outcome["failure_reason"] == "" and outcome["failure_stage"] == ""
+    assert 0.5 < outcome["placement_likelihood"] <= 1.0
+    assert set(COLUMNS) <= set(outcome)
+    judged = outcome["outcome"]
+    assert judged["lifted_m"] >= 0.05 and judged["tilt_deg"] < 20.0
+    phases = [p["name"] for p in outcome["execution"]["phases"]]
+    assert phases[:4] == ["to_pregrasp", "approach", "close", "lift"] and "retract" in phases
+    for name in (*PICTURES, "plan.json", "config.yaml"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    assert "place success" in result.output
+
+
+def test_no_motion_is_a_typed_failure_after_every_plan_was_tried(tmp_path: Path) -> None:
+    # obstacles inflated by 0.4 m: the home configuration itself is in collision in the perceived world
+    cfg = compose(["motion.margin=0.4", "pipeline.motion_retries=2", "planning.n_inits=3", *SMALL])
+    out = trial(load_scene(QUICKSTART), "joint", cfg, seed=0, out_dir=tmp_path)
+    rec = out.record
+    assert rec.status == "motion_failed" and rec.failure_stage == "motion"
+    assert rec.failure_reason == "start_in_collision"
+    assert 1 <= rec.plans_tried <= 2 and len(out.motion_failures) == rec.plans_tried
+    assert not rec.grasp_success and not rec.place_success and rec.placement_likelihood == 0.0
+    saved = json.loads((tmp_path / "outcome.json").read_text())
+    assert saved["status"] == "motion_failed" and saved["motion_failures"][0]["reason"] == "start_in_collision"
+    assert (tmp_path / "scene.png").exists() and (tmp_path / "plan.json").exists()
