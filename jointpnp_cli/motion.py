@@ -13,11 +13,13 @@ last. The straight segments are solved first (they are cheap and fail fast), the
   carried point moves more than that between checked states, by the lever-arm bound of
   :meth:`MotionChecker.densify`). A path failing the re-check is planned once more at a finer OMPL resolution.
 * Transfer: OMPL's ``ProjectedStateSpace`` with :class:`UprightConstraint` (co-dimension 2: the world vertical
-  seen from the palm stays what it was at the grasp; rotation about the vertical is free), the constraint's
-  Jacobian analytic from PyBullet's. Start and goal are projected onto the manifold and joined to the true ones by
-  short linear pieces. With ``constrained=False``, or when the constrained planner fails, a free query whose
-  validity also rejects tilts above ``orientation_tol`` runs instead. Every dense state of the result is checked
-  for collisions and for tilt ≤ ``orientation_tol``.
+  seen from the palm stays fixed; rotation about the vertical is free), its Jacobian analytic from PyBullet's.
+  The manifold is that of the pre-place's vertical (the plan holds it within its upright tolerance of the
+  grasp's), the start is projected onto it. The direct geodesic first, else ``CONSTRAINED_PLANNER`` sampling
+  joints within start/goal ± ``CONSTRAINED_PAD``; searches see every obstacle grown by ``SEARCH_CLEARANCE``
+  (their own motion checks are ``CONSTRAINED_DELTA`` rad apart). With ``constrained=False``, or when that fails,
+  a free query whose validity also rejects tilts above ``orientation_tol`` runs instead. Every dense state of the
+  result is checked for collisions and for tilt ≤ ``orientation_tol`` from the grasp's vertical.
 * Straight segments: the palm along a Cartesian line, orientation held, damped least-squares IK at
   ``straight_step`` waypoints, each seeded from the previous one (computed outward from the grasp / place
   configuration, so the segment ends exactly there); a step whose joint-space interpolation takes the palm more
@@ -32,7 +34,6 @@ motion (unless a time limit cuts a query short).
 
 from __future__ import annotations
 
-import functools
 import itertools
 import math
 import time
@@ -65,10 +66,9 @@ LINE_REFINE = 4  # times a straight segment's step may be halved where the palm 
 STRAIGHT_TILTS = tuple(math.radians(d) for d in (0, 10, 20, 30))  # lift, descent, retract: lines tried (rad)
 ANCHOR_ZONE = 0.03  # m from a straight segment's anchor (grasp / place) where its relaxation applies
 TOUCH_EXTRA = 0.005  # m: near the place pose its surface may be penetrated by its inflation plus this
-CONSTRAINED_DELTA = 0.05  # rad: step along the manifold of OMPL's projected state space
+CONSTRAINED_DELTA = 0.1  # rad: step along the manifold of OMPL's projected state space (0.05: 1.5× slower)
+CONSTRAINT_TOL = 1e-3  # |F| (≈ tilt, rad) at which a state counts as on the manifold (1e-4: 1.5-2× slower)
 CONSTRAINED_PLANNER = "BKPIECE1"  # the search on the manifold (RRTConnect: 0.3-5 s where this takes 0.2-0.9 s)
-ROUTE_STEP = 0.2  # rad: those routes follow joint-space lines projected onto the manifold this often
-VIA_HEIGHTS = (0.15, 0.3)  # m: the transfer's candidate routes raise both ends this far above the higher palm
 CONSTRAINED_PAD = 1.0  # rad: the constrained search samples joints within start/goal ± this (and the limits)
 PROJECTION_ITERS = 20  # Newton iterations of one projection onto the manifold
 REASONS = ("no_plan", "start_in_collision", "no_ik_pregrasp", "no_motion_to_pregrasp", "approach_blocked",
@@ -135,39 +135,24 @@ def _solution(ss: og.SimpleSetup, limit: float, simplify: float) -> np.ndarray |
     return out
 
 
-def _projected_line(con: UprightConstraint, a: np.ndarray, b: np.ndarray) -> list[np.ndarray] | None:
-    """The joint-space line from ``a`` to ``b`` (both on the manifold) projected onto it every ``ROUTE_STEP`` rad
-    (largest joint change), ``b`` last; None if a projection fails."""
-    n = max(1, math.ceil(float(np.abs(b - a).max()) / ROUTE_STEP))
-    out = []
-    for u in np.arange(1, n) / n:
-        q = con.project_q(a + u * (b - a))
-        if q is None:
-            return None
-        out.append(q)
-    return [*out, b]
-
-
 def _constrained_state(css: ob.ProjectedStateSpace, q: np.ndarray) -> Any:
     state = css.allocState()
     state.copy([float(v) for v in q])
     return state
 
 
-def _route(csi: ob.ConstrainedSpaceInformation, css: ob.ProjectedStateSpace,
-           route: list[np.ndarray]) -> np.ndarray | None:  # fmt: skip
-    """States (N, 7) of the manifold geodesics through ``route``'s configurations if every leg is free (OMPL's
-    constrained motion check), else None."""
-    states = [_constrained_state(css, q) for q in route]
-    if not all(csi.checkMotion(a, b) for a, b in itertools.pairwise(states)):
+def _geodesic(csi: ob.ConstrainedSpaceInformation, css: ob.ProjectedStateSpace, a: np.ndarray,
+              b: np.ndarray) -> np.ndarray | None:  # fmt: skip
+    """States (N, 7) of the manifold geodesic from ``a`` to ``b`` (both on it) if OMPL's constrained motion check
+    passes along it, else None."""
+    start, goal = _constrained_state(css, a), _constrained_state(css, b)
+    if not csi.checkMotion(start, goal):
         return None
-    legs = []
-    for a, b in itertools.pairwise(states):
-        path = og.PathGeometric(csi, a, b)
-        path.interpolate()
-        legs.append(np.array([_read(s) for s in path.getStates()]))
-        del path
-    return np.concatenate([legs[0], *(leg[1:] for leg in legs[1:])])
+    path = og.PathGeometric(csi, start, goal)
+    path.interpolate()
+    out = np.array([_read(s) for s in path.getStates()])
+    del path
+    return out
 
 
 def _waypoints(path: np.ndarray, step: float = WAYPOINT_STEP) -> np.ndarray:
@@ -192,7 +177,7 @@ class UprightConstraint(ob.Constraint):
     an orthonormal basis of the plane ⊥ ``vertical`` (3,): the carried object keeps its tilt, free about the
     vertical. Jacobian: ∂(a·u)/∂q_i = (R a) · (e_z × ω_i), ω_i the joints' world axes."""
 
-    def __init__(self, checker: MotionChecker, vertical: np.ndarray, tolerance: float = 1e-4) -> None:
+    def __init__(self, checker: MotionChecker, vertical: np.ndarray, tolerance: float = CONSTRAINT_TOL) -> None:
         super().__init__(7, 2, tolerance)
         self.checker = checker
         v = np.asarray(vertical, dtype=float) / np.linalg.norm(vertical)
@@ -323,9 +308,9 @@ class MotionPlanner:
     def _constrained(self, q0: np.ndarray, q1: np.ndarray, vertical: np.ndarray) -> np.ndarray:
         """On the manifold of one end's vertical (the goal's, which among clutter should stay exact, unless the start
         projected onto it is invalid; then the start's), the other end projected onto it and joined by a short
-        linear piece. Tried in turn: the direct geodesic, geodesics via both ends raised by ``VIA_HEIGHTS`` (the
-        usual way over clutter), then a search (``CONSTRAINED_PLANNER``); a result failing the dense re-check
-        (collisions; tilt beyond ``orientation_tol`` from ``vertical``) moves on to the next (the search twice)."""
+        linear piece. Tried in turn: the direct geodesic, then a search (``CONSTRAINED_PLANNER``; once more if its
+        path fails the dense re-check: collisions, tilt beyond ``orientation_tol`` from ``vertical``).
+        Geodesics via both ends raised, or along projected joint-space lines, were tried and rarely helped."""
         cfg, ch = self.cfg, self.checker
         con, start, goal = self._manifold(q0, q1)
         lower = np.maximum(ARM_LOWER, np.minimum(start, goal) - CONSTRAINED_PAD)
@@ -335,45 +320,22 @@ class MotionPlanner:
         csi = ob.ConstrainedSpaceInformation(css)
         csi.setStateValidityChecker(lambda s: bool(ch.valid(_read(s))))
         csi.setup()
-        problem = "no route"
+        problem = "no path within the time limit"
         clearance = self._clearance((start, goal), ch.valid)
-        attempts: list[Callable[[], np.ndarray | None]] = [
-            *(functools.partial(_route, csi, css, route) for route in self._routes(con, start, goal)),
-            *([functools.partial(self._constrained_search, csi, css, start, goal)] * 2),
-        ]
-        for attempt in attempts:
+        for attempt in range(3):  # the geodesic, a search, a second search if the first one's path failed
+            search = _geodesic if attempt == 0 else self._constrained_search
             with ch.inflated(clearance):
-                found = attempt()
+                found = search(csi, css, start, goal)
             if found is None:
-                continue
+                if attempt == 0:
+                    continue
+                break
             found = np.clip(found, ARM_LOWER, ARM_UPPER)  # OMPL's projections may overshoot a limit by ~1e-3 rad
             path = _waypoints(np.concatenate([q0[None], found, q1[None]]))
             problem = self.check_path(path, lambda t: STRICT, vertical, cfg.orientation_tol) or ""
             if not problem:
                 return path
         raise MotionError("no_motion_to_preplace", f"constrained planning failed ({problem})")
-
-    def _routes(self, con: UprightConstraint, start: np.ndarray, goal: np.ndarray) -> list[list[np.ndarray]]:
-        """Candidate routes on the manifold, each through the straight joint-space line between its corners
-        projected onto the manifold every ``ROUTE_STEP`` rad: start → goal, then start → raised start → raised goal
-        → goal for each of ``VIA_HEIGHTS`` (m above the higher palm; palm IK, orientation held, projected)."""
-        ch = self.checker
-        palms = [ch.palm_pose(start), ch.palm_pose(goal)]
-        top = max(palms[0][2, 3], palms[1][2, 3])
-        corners = [[start, goal]]
-        for h in VIA_HEIGHTS:
-            raised = []
-            for q, palm in zip((start, goal), palms, strict=True):
-                up = ch.palm_ik(q, np.r_[palm[:2, 3], top + h], palm[:3, :3])
-                raised.append(None if up is None else con.project_q(up))
-            if raised[0] is not None and raised[1] is not None:
-                corners.append([start, raised[0], raised[1], goal])
-        routes = []
-        for corner in corners:
-            legs = [_projected_line(con, a, b) for a, b in itertools.pairwise(corner)]
-            if all(leg is not None for leg in legs):
-                routes.append([corner[0], *(q for leg in legs if leg is not None for q in leg)])
-        return routes
 
     def _manifold(self, q0: np.ndarray, q1: np.ndarray) -> tuple[UprightConstraint, np.ndarray, np.ndarray]:
         """The constraint and the (start, goal) on its manifold; see :meth:`_constrained`."""
@@ -415,8 +377,8 @@ class MotionPlanner:
         (N, 7) ending at ``q_anchor`` if ``toward_anchor`` else starting there. ``allow`` maps the palm's distance
         from the anchor (m) to the relaxation there; ``reasons`` = (no IK, blocked). Where the line fails, it is
         tried again turned by each of ``tilts`` (rad) toward the robot's base (a line from a placement at the edge
-        of the reach leaves it: the arm cannot stretch further); the first failure is the one raised."""
-        first: MotionError | None = None
+        of the reach leaves it: the arm cannot stretch further); the first failure's reason is raised."""
+        failures: list[tuple[float, MotionError]] = []
         for angle in tilts:
             line = _tilted(offset, self.checker.palm_pose(q_anchor)[:3, 3], angle)
             if line is None:
@@ -424,12 +386,11 @@ class MotionPlanner:
             try:
                 path = self._line(q_anchor, line, reasons, allow)
             except MotionError as exc:
-                first = first or exc
+                failures.append((angle, exc))
                 continue
             return path[::-1].copy() if toward_anchor else path
-        assert first is not None
-        more = f" (also turned ≤ {math.degrees(max(tilts)):.0f}° toward the base)" if len(tilts) > 1 else ""
-        raise MotionError(first.reason, first.detail + more)
+        detail = "; ".join(f"{math.degrees(a):.0f}°: {e.detail}" for a, e in failures) if len(tilts) > 1 else ""
+        raise MotionError(failures[0][1].reason, detail or failures[0][1].detail)
 
     def _line(self, q_anchor: np.ndarray, offset: np.ndarray, reasons: tuple[str, str],
               allow: Callable[[float], Allowance]) -> np.ndarray:  # fmt: skip
@@ -573,7 +534,8 @@ def _plan_segments(mp: MotionPlanner, plan: Any, scene: Any, obs: Any, q_home: n
     q_grasp, q_place = np.asarray(plan.q_grasp, dtype=float), np.asarray(plan.q_place, dtype=float)
     x_grasp, x_place = ch.palm_pose(q_grasp)[:3, 0], ch.palm_pose(q_place)[:3, 0]
     up = np.array([0.0, 0.0, 1.0])
-    pick_table = table_name(scene.object(obs.pick).on)
+    xy = (float(plan.object_pick[0, 3]), float(plan.object_pick[1, 3]))
+    pick_table = frozenset(table_name(t.name) for t in scene.tables if t.contains(xy))  # under the sensed object
     place_touch = {table_name(scene.task.region): m + TOUCH_EXTRA}
     if not ch.valid(q_home):
         detail = f"home configuration invalid: {ch.collisions(q_home)[:3]}"
@@ -586,7 +548,7 @@ def _plan_segments(mp: MotionPlanner, plan: Any, scene: Any, obs: Any, q_home: n
                          ("retract_blocked", "retract_blocked"), retract_zone, STRAIGHT_TILTS))  # fmt: skip
     ch.attach(q_grasp, plan.palm_in_object)
     lift = stages.run("lift", lambda: mp.straight(q_grasp, cfg.lift * up, False, ("lift_blocked", "lift_blocked"),
-                      _zone(frozenset({pick_table})), STRAIGHT_TILTS))  # fmt: skip
+                      _zone(pick_table), STRAIGHT_TILTS))  # fmt: skip
     descend = stages.run("descend", lambda: mp.straight(q_place, cfg.preplace_offset * up, True,
                          ("no_ik_preplace", "descent_blocked"), _zone(touch=place_touch), STRAIGHT_TILTS))  # fmt: skip
     ch.detach()

@@ -189,7 +189,7 @@ class MotionChecker:
         for t in tables:  # a box from the floor to the top, as a hull so that it is inflated like the objects
             size = np.array([t.size[0], t.size[1], t.top_z - FLOOR_Z])
             pose = make_transform([t.center[0], t.center[1], (t.top_z + FLOOR_Z) / 2])
-            corners = (np.array(list(itertools.product((-0.5, 0.5), repeat=3))) * size)
+            corners = np.array(list(itertools.product((-0.5, 0.5), repeat=3))) * size
             self.names[self._add_hull(Hull(table_name(t.name), pose, corners), False)] = table_name(t.name)
 
     def _add_hull(self, hull: Hull, dynamic: bool) -> int:
@@ -381,10 +381,19 @@ class MotionChecker:
                                                      physicsClientId=self.cid)  # fmt: skip
 
     def _apply_margins(self) -> None:
+        """Collision margins of every obstacle for the current state (carrying, extra inflation); Bullet's cached
+        contact points of the old margins are flushed (they would survive at an unchanged configuration)."""
         carried = self.bodies.get(str(self.pick)) if self._carry is not None else None
         for body in self.obstacles:
             base = CARRIED_INFLATION if body == carried else self.margin
             pybullet.changeDynamics(body, -1, collisionMargin=base + self._extra, physicsClientId=self.cid)
+        moving = [self.robot, *([self.bodies[str(self.pick)]] if self.pick in self.bodies else [])]
+        poses = [pybullet.getBasePositionAndOrientation(b, physicsClientId=self.cid) for b in moving]
+        for b, (pos, quat) in zip(moving, poses, strict=True):
+            pybullet.resetBasePositionAndOrientation(b, np.add(pos, 1e3).tolist(), quat, physicsClientId=self.cid)
+        pybullet.performCollisionDetection(physicsClientId=self.cid)  # no overlaps: the pairs and their caches go
+        for b, (pos, quat) in zip(moving, poses, strict=True):
+            pybullet.resetBasePositionAndOrientation(b, pos, quat, physicsClientId=self.cid)
 
     @contextmanager
     def inflated(self, extra: float) -> Iterator[None]:

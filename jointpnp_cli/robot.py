@@ -117,7 +117,7 @@ COLORS = {
 # Friction pads on the inner (+z) face of every finger link: PyBullet multiplies the pad's and the object's
 # coefficients; these are the measured setting V4 of grasp-physics.md (the sim re-applies its config values).
 PAD_THICKNESS = 0.003  # m, visual only: the pad is the inner face of the link's collision box
-PAD_CONTACT = {"lateral_friction": 1.5, "spinning_friction": 0.005, "stiffness": 3.0e4, "damping": 100.0}
+PAD_CONTACT = {"lateral_friction": 1.5, "spinning_friction": 0.03, "stiffness": 3.0e4, "damping": 100.0}
 
 # ----------------------------------------------------------------------------- XML pieces
 

@@ -148,13 +148,15 @@ def test_checker_agrees_with_independent_closest_points() -> None:
     with MotionChecker([TableSpec("t", (0.6, 0.0), (0.4, 0.8), -0.3)], hulls, None, 0.8, MARGIN) as ch:
         p, cid, r = pybullet, ch.cid, ch.robot
         others = [b for b in ch.names if b != r]
+
+        def closest(a: int, b: int, link_a: int = -2, link_b: int = -2) -> bool:
+            return any(c[8] < 0 for c in p.getClosestPoints(a, b, 0.0, link_a, link_b, physicsClientId=cid))
+
         disagree, colliding = 0, 0
         for q in rng.uniform(np.array(robot.ARM_LOWER), np.array(robot.ARM_UPPER), (400, 7)):
-            fast = ch.valid(q)
-            hit = any(c[8] < 0 for b in others for c in p.getClosestPoints(r, b, 0.0, physicsClientId=cid))
-            hit = hit or any(c[8] < 0 for a, b in ch.self_pairs for c in p.getClosestPoints(r, r, 0.0, a, b,
-                                                                                           physicsClientId=cid))  # fmt: skip
-            disagree += fast == hit
+            valid = ch.valid(q)  # also resets the arm to q
+            hit = any(closest(r, b) for b in others) or any(closest(r, r, a, b) for a, b in ch.self_pairs)
+            disagree += valid == hit
             colliding += hit
     assert 50 < colliding < 350  # the sample has both kinds
     assert disagree == 0
@@ -399,3 +401,11 @@ def test_plan_pick_place_names_a_home_in_collision(quickstart) -> None:
     failure = plan_pick_place(plan, scene, obs, q_home, cfg, seed=0)
     assert isinstance(failure, MotionFailure)
     assert (failure.stage, failure.reason) == ("to_pregrasp", "start_in_collision")
+
+
+def test_plan_pick_place_without_a_solution_is_a_typed_failure(quickstart) -> None:
+    from dataclasses import replace
+
+    scene, cfg, plan, obs = quickstart
+    failure = plan_pick_place(replace(plan, q_place=None, status="infeasible"), scene, obs, cfg.robot.home, cfg)
+    assert isinstance(failure, MotionFailure) and failure.reason == "no_plan"

@@ -34,7 +34,7 @@
     <visual><origin xyz="0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.014 0.022"/></geometry><material name="finger_black"><color rgba="0.05 0.05 0.05 1"/></material></visual>
     <collision><origin xyz="0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.014 0.022"/></geometry></collision>
     <visual><origin xyz="0.035 0 0.0115" rpy="0 0 0"/><geometry><box size="0.0595 0.014 0.003"/></geometry><material name="pad_rubber"><color rgba="0.35 0.38 0.42 1"/></material></visual>
-    <contact><lateral_friction value="1.5"/><spinning_friction value="0.005"/><stiffness value="30000"/><damping value="100"/></contact>
+    <contact><lateral_friction value="1.5"/><spinning_friction value="0.03"/><stiffness value="30000"/><damping value="100"/></contact>
   </link>
   <joint name="proximal_1" type="revolute">
     <parent link="swivel_1"/><child link="proximal_link_1"/><origin xyz="0.01 0 0.0186" rpy="0 0 0"/>
@@ -46,7 +46,7 @@
     <visual><origin xyz="0.02 0 0" rpy="0 0 0"/><geometry><box size="0.04 0.014 0.012"/></geometry><material name="finger_black"><color rgba="0.05 0.05 0.05 1"/></material></visual>
     <collision><origin xyz="0.02 0 0" rpy="0 0 0"/><geometry><box size="0.04 0.014 0.012"/></geometry></collision>
     <visual><origin xyz="0.02 0 0.0065" rpy="0 0 0"/><geometry><box size="0.034 0.014 0.003"/></geometry><material name="pad_rubber"><color rgba="0.35 0.38 0.42 1"/></material></visual>
-    <contact><lateral_friction value="1.5"/><spinning_friction value="0.005"/><stiffness value="30000"/><damping value="100"/></contact>
+    <contact><lateral_friction value="1.5"/><spinning_friction value="0.03"/><stiffness value="30000"/><damping value="100"/></contact>
   </link>
   <joint name="distal_1" type="revolute">
     <parent link="proximal_link_1"/><child link="distal_link_1"/><origin xyz="0.07 0 0" rpy="0 0 0"/>
@@ -67,7 +67,7 @@
     <visual><origin xyz="0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.014 0.022"/></geometry><material name="finger_black"><color rgba="0.05 0.05 0.05 1"/></material></visual>
     <collision><origin xyz="0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.014 0.022"/></geometry></collision>
     <visual><origin xyz="0.035 0 0.0115" rpy="0 0 0"/><geometry><box size="0.0595 0.014 0.003"/></geometry><material name="pad_rubber"><color rgba="0.35 0.38 0.42 1"/></material></visual>
-    <contact><lateral_friction value="1.5"/><spinning_friction value="0.005"/><stiffness value="30000"/><damping value="100"/></contact>
+    <contact><lateral_friction value="1.5"/><spinning_friction value="0.03"/><stiffness value="30000"/><damping value="100"/></contact>
   </link>
   <joint name="proximal_2" type="revolute">
     <parent link="swivel_2"/><child link="proximal_link_2"/><origin xyz="0.01 0 0.0186" rpy="0 0 0"/>
@@ -79,7 +79,7 @@
     <visual><origin xyz="0.02 0 0" rpy="0 0 0"/><geometry><box size="0.04 0.014 0.012"/></geometry><material name="finger_black"><color rgba="0.05 0.05 0.05 1"/></material></visual>
     <collision><origin xyz="0.02 0 0" rpy="0 0 0"/><geometry><box size="0.04 0.014 0.012"/></geometry></collision>
     <visual><origin xyz="0.02 0 0.0065" rpy="0 0 0"/><geometry><box size="0.034 0.014 0.003"/></geometry><material name="pad_rubber"><color rgba="0.35 0.38 0.42 1"/></material></visual>
-    <contact><lateral_friction value="1.5"/><spinning_friction value="0.005"/><stiffness value="30000"/><damping value="100"/></contact>
+    <contact><lateral_friction value="1.5"/><spinning_friction value="0.03"/><stiffness value="30000"/><damping value="100"/></contact>
   </link>
   <joint name="distal_2" type="revolute">
     <parent link="proximal_link_2"/><child link="distal_link_2"/><origin xyz="0.07 0 0" rpy="0 0 0"/>
@@ -91,7 +91,7 @@
     <visual><origin xyz="0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.014 0.022"/></geometry><material name="finger_black"><color rgba="0.05 0.05 0.05 1"/></material></visual>
     <collision><origin xyz="0.035 0 0" rpy="0 0 0"/><geometry><box size="0.07 0.014 0.022"/></geometry></collision>
     <visual><origin xyz="0.035 0 0.0115" rpy="0 0 0"/><geometry><box size="0.0595 0.014 0.003"/></geometry><material name="pad_rubber"><color rgba="0.35 0.38 0.42 1"/></material></visual>
-    <contact><lateral_friction value="1.5"/><spinning_friction value="0.005"/><stiffness value="30000"/><damping value="100"/></contact>
+    <contact><lateral_friction value="1.5"/><spinning_friction value="0.03"/><stiffness value="30000"/><damping value="100"/></contact>
   </link>
   <joint name="proximal_3" type="revolute">
     <parent link="shell"/><child link="proximal_link_3"/><origin xyz="-0.03 0 0.0816" rpy="0 0 3.14159265359"/>
@@ -103,7 +103,7 @@
     <visual><origin xyz="0.02 0 0" rpy="0 0 0"/><geometry><box size="0.04 0.014 0.012"/></geometry><material name="finger_black"><color rgba="0.05 0.05 0.05 1"/></material></visual>
     <collision><origin xyz="0.02 0 0" rpy="0 0 0"/><geometry><box size="0.04 0.014 0.012"/></geometry></collision>
     <visual><origin xyz="0.02 0 0.0065" rpy="0 0 0"/><geometry><box size="0.034 0.014 0.003"/></geometry><material name="pad_rubber"><color rgba="0.35 0.38 0.42 1"/></material></visual>
-    <contact><lateral_friction value="1.5"/><spinning_friction value="0.005"/><stiffness value="30000"/><damping value="100"/></contact>
+    <contact><lateral_friction value="1.5"/><spinning_friction value="0.03"/><stiffness value="30000"/><damping value="100"/></contact>
   </link>
   <joint name="distal_3" type="revolute">
     <parent link="proximal_link_3"/><child link="distal_link_3"/><origin xyz="0.07 0 0" rpy="0 0 0"/>

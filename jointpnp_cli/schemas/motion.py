@@ -11,7 +11,7 @@ class MotionConfig:
 
     planner: str = "RRTConnect"
     time_limit: float = 5.0  # s per free-space query (a query that cannot succeed fails after this)
-    constrained_time_limit: float = 10.0  # s per orientation-held transfer query
+    constrained_time_limit: float = 5.0  # s per orientation-held transfer query (a hopeless transfer costs ≈ 3×)
     simplify_time: float = 0.5  # s of path simplification
     check_resolution: float = 0.002  # OMPL validity-checking resolution (fraction of the space extent, 13.99 rad)
     recheck_step: float = 0.01  # m: dense re-check, no robot point moves more than this between checks
@@ -36,6 +36,8 @@ class ExecutionConfig:
     arm_force_scale: float = 1.0  # × the URDF torque limits as motor forces
     position_gain: float = 0.3
     velocity_gain: float = 1.0
+    touchdown: float = 0.03  # m: after the descent, keep descending until the object touches its support, at most this
+    touchdown_speed: float = 0.02  # m/s
     close_s: float = 1.2  # s to close the fingers
     open_s: float = 0.8  # s to open them
     settle_s: float = 1.0  # s after release before the placement is judged

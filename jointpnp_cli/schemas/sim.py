@@ -43,7 +43,8 @@ class PhysicsConfig:
     gravity: float = -9.81
     object_friction: float = 1.5
     hand_friction: float = 1.5
-    spinning_friction: float = 0.005
+    spinning_friction: float = 0.03  # torsional friction (m) of the soft pads: 0.005 let fingertip top grasps of tall
+    # 0.5 kg boxes swing 15–20° in the hand during a transfer (they then fell over when released)
     contact_stiffness: float = 3.0e4
     contact_damping: float = 100.0
     table_friction: float = 0.5

@@ -42,8 +42,9 @@ from jointpnp_cli.sim.world import World
 if TYPE_CHECKING:
     from jointpnp_cli.kinematics import ArmKinematics
 
-PHASES = ("to_pregrasp", "approach", "close", "lift", "hold", "transfer", "descend", "open", "retract", "settle")
-CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend"})  # the object must stay in the hand
+PHASES = ("to_pregrasp", "approach", "close", "lift", "hold", "transfer", "descend", "touchdown", "open", "retract",
+          "settle")  # fmt: skip
+CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
 CHECK_EVERY = 12  # physics steps between checks for a lost object (20 Hz)
 LOST_SLIP = 0.03  # m the object must have moved in the palm frame (with no hand contact) to count as lost
 BLOCKED_TOL = 0.05  # rad: the arm ending a segment farther than this from its end is blocked
@@ -330,6 +331,28 @@ class _Runner:
         self.end()
         return ok
 
+    def touchdown(self, descend: Segment) -> None:
+        """Guarded end of the descent: keep going down the descent's last joint-space direction at
+        ``touchdown_speed`` until the carried object touches something other than the hand (or ``touchdown`` m
+        more), so that it is released resting rather than dropped from the planned height (≤ the rest band)."""
+        self.begin("touchdown")
+        length = descend.length_m or 0.0
+        if len(descend.q) >= 2 and length > 0 and self.ex.touchdown > 0 and not self.supported():
+            step = (descend.q[-1] - descend.q[0]) / length  # rad per metre of palm travel, near the end
+            n = max(1, round(self.ex.touchdown / self.ex.touchdown_speed / self.dt))
+            for k in range(1, n + 1):
+                self.command(descend.q[-1] + step * self.ex.touchdown * k / n, step * self.ex.touchdown_speed)
+                self.step()
+                if k % 4 == 0 and self.supported():
+                    break
+        self.command(self.world.arm_q(), np.zeros(7))
+        self.end()
+
+    def supported(self) -> bool:
+        """The carried object touches a body other than the robot (its support)."""
+        contacts = self.client.getContactPoints(bodyA=self.body)
+        return any(c[2] != self.robot for c in contacts)
+
     def _reached(self, q_end: np.ndarray) -> bool:
         if float(np.abs(self.world.arm_q() - q_end).max()) <= BLOCKED_TOL:
             return True
@@ -401,7 +424,9 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
         return
     if not (run.follow("transfer", motion.transfer) and run.follow("descend", motion.descend)):
         return
+    run.touchdown(motion.descend)
     hand.open()
     run.grip = None
     run.still("open", ex.open_s)
-    run.follow("retract", motion.retract)
+    retract = motion.retract
+    run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))

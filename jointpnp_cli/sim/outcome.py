@@ -40,8 +40,8 @@ Likelihood = Callable[[np.ndarray], float]
 MIN_FINGER_LINKS = 2  # finger links that must touch the object for it to count as held
 GRASP_REASONS = ("arm_blocked", "pick_object_knocked", "grasp_failed", "not_lifted", "dropped_in_transfer",
                  "knocked_over_clutter")  # fmt: skip
-PLACE_REASONS = ("dropped_in_descent", "arm_blocked", "not_on_surface", "outside_region", "fell_over",
-                 "knocked_over_clutter")  # fmt: skip
+PLACE_REASONS = ("dropped_in_descent", "arm_blocked", "knocked_over_clutter", "not_on_surface", "outside_region",
+                 "fell_over")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -167,6 +167,9 @@ def _place_failure(ex: Execution, world: World, scene: SceneSpec, task: TaskSpec
     if ex.stopped_in == "descend":  # a stop after the release (retract) leaves a placement to judge
         return _Judged("descend", "dropped_in_descent" if ex.stop_reason == "object_lost" else ex.stop_reason)
     now = world.object_poses()
+    others = set(ex.start_poses) - {ex.pick}
+    if knocked_objects(ex.start_poses, now, cfg, others):  # the root cause when the object fell too
+        return _Judged("place", "knocked_over_clutter")
     gap = _surface_gap(world, ex.pick, scene, task)
     on_stack = task.cost == "stack" and _supported_by_object(world, ex.pick, cfg.height_tol)
     if abs(gap) > cfg.height_tol and not on_stack:
@@ -175,9 +178,6 @@ def _place_failure(ex: Execution, world: World, scene: SceneSpec, task: TaskSpec
         return _Judged("place", "outside_region")
     if tilt_from(ex.start_poses[ex.pick], now[ex.pick]) >= cfg.tilt_max_deg:
         return _Judged("place", "fell_over")
-    others = set(ex.start_poses) - {ex.pick}
-    if knocked_objects(ex.start_poses, now, cfg, others):
-        return _Judged("place", "knocked_over_clutter")
     return None
 
 
