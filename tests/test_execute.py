@@ -42,6 +42,7 @@ PHASES = [
     "transfer",
     "descend",
     "touchdown",
+    "relax",
     "open",
     "retract",
     "settle",

@@ -39,7 +39,8 @@ class ExecutionConfig:
     touchdown: float = 0.03  # m: after the descent, keep descending until the object touches its support, at most this
     touchdown_speed: float = 0.02  # m/s
     close_s: float = 1.2  # s to close the fingers
-    open_s: float = 0.8  # s to open them
+    relax_s: float = 0.3  # s with the squeeze released (fingers held lightly) before opening
+    open_s: float = 1.2  # s to open them
     settle_s: float = 1.0  # s after release before the placement is judged
     hold_s: float = 0.3  # s still after the lift
 

@@ -42,8 +42,8 @@ from jointpnp_cli.sim.world import World
 if TYPE_CHECKING:
     from jointpnp_cli.kinematics import ArmKinematics
 
-PHASES = ("to_pregrasp", "approach", "close", "lift", "hold", "transfer", "descend", "touchdown", "open", "retract",
-          "settle")  # fmt: skip
+PHASES = ("to_pregrasp", "approach", "close", "lift", "hold", "transfer", "descend", "touchdown", "relax", "open",
+          "retract", "settle")  # fmt: skip
 CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
 CHECK_EVERY = 12  # physics steps between checks for a lost object (20 Hz)
 LOST_SLIP = 0.03  # m the object must have moved in the palm frame (with no hand contact) to count as lost
@@ -425,6 +425,8 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
     if not (run.follow("transfer", motion.transfer) and run.follow("descend", motion.descend)):
         return
     run.touchdown(motion.descend)
+    hand.relax()
+    run.still("relax", ex.relax_s)
     hand.open()
     run.grip = None
     run.still("open", ex.open_s)

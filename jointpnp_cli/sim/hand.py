@@ -50,7 +50,8 @@ class HandSettings:
     close_velocity: float = 2.0  # rad/s, proximal speed limit
     open_target: float = 0.0  # rad: fingers flat in the palm plane
     open_force: float = 2.0  # N·m
-    open_velocity: float = 3.0  # rad/s
+    open_velocity: float = 1.0  # rad/s
+    relax_force: float = 0.1  # N·m per proximal while relaxing before opening
     distal_friction: float = 0.003  # N·m, the switched-off distal motor
     distal_spring: float = 0.05  # N·m/rad, torsion spring pulling the distal back to 0
     mount_force: float = 300.0  # N, the floating hand's fixed constraint
@@ -148,6 +149,17 @@ class HandController:
         s = self.settings
         self._proximals(s.close_target, s.close_force, s.close_velocity)
         self.command = "closed"
+
+    def relax(self) -> None:
+        """Hold the proximals where they are with only ``relax_force``: the squeeze goes, the fingers stay. The first
+        half of a gentle release — opening straight from a 2 N·m squeeze lets the contacts' stored penetration
+        push the object (measured: flung at 1 m/s, then fallen over)."""
+        angles = [state[0] for state in self._joint_states(self.body, self.proximal_joints)]
+        for j, angle in zip(self.proximal_joints, angles, strict=True):
+            self.client.setJointMotorControl2(
+                self.body, j, pybullet.POSITION_CONTROL, targetPosition=angle, force=self.settings.relax_force
+            )
+        self.command = "relaxed"
 
     def open(self) -> None:
         """Open the proximals (to ``open_target``); the distals follow by their springs."""

@@ -1,0 +1,53 @@
+"""`pnp benchmark` end to end with the REAL trial pipeline (shipped checkpoint, OMPL, physics) through a Dask
+LocalCluster of 2 processes: every file of DESIGN §7 is written, and a resume adds no row twice."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from jointpnp_cli.cli import app
+from jointpnp_cli.records import COLUMNS
+
+runner = CliRunner()
+SMALL = ["sim.render.width=320", "sim.render.height=240"]
+RUN_FILES = ("config.yaml", "manifest.json", "trials.csv", "summary.csv", "summary.md")
+PLOTS = ("success.png", "likelihood.png", "runtime.png", "executions.png")
+
+pytestmark = [pytest.mark.sim, pytest.mark.slow]
+
+
+def _rows(run: Path) -> list[dict[str, str]]:
+    with (run / "trials.csv").open() as f:
+        return list(csv.DictReader(f))
+
+
+def test_two_trials_through_dask_write_every_file_and_resume_adds_nothing(tmp_path: Path) -> None:
+    run = tmp_path / "run"
+    args = ["benchmark", "--suite", "unreachable_target", "--method", "joint,sequential", "--n-scenes", "1",
+            "--workers", "2", "--out", str(run), *SMALL]  # fmt: skip
+    result = runner.invoke(app, args)
+    assert result.exit_code == 0, result.output
+    rows = _rows(run)
+    assert sorted(r["method"] for r in rows) == ["joint", "sequential"]
+    assert {r["scene"] for r in rows} == {"unreachable_target_000"} and len({r["seed"] for r in rows}) == 1
+    assert set(COLUMNS) <= set(rows[0])
+    assert all(r["status"] in ("ok", "plan_failed", "motion_failed", "exec_failed") for r in rows)
+    for name in RUN_FILES:
+        assert (run / name).stat().st_size > 0, name
+    for name in PLOTS:
+        assert (run / "plots" / name).stat().st_size > 0, name
+    for r in rows:
+        trial = run / "trials" / f"{r['scene']}__{r['method']}__{r['repeat']}"
+        outcome = json.loads((trial / "outcome.json").read_text())
+        assert outcome["status"] == r["status"] and (trial / "plan.json").exists()
+    manifest = json.loads((run / "manifest.json").read_text())
+    assert "git_commit" in json.dumps(manifest)
+
+    again = runner.invoke(app, ["benchmark", "--resume", str(run), "--workers", "2"])
+    assert again.exit_code == 0, again.output
+    assert _rows(run) == rows
