@@ -239,6 +239,8 @@ _POSITIVE = {
     "perception.voxel_fill": lambda c: c.perception.voxel_fill,
     "sdf.resolution": lambda c: c.sdf.resolution,
     "sdf.truncation": lambda c: c.sdf.truncation,
+    "motion.constrained_delta": lambda c: c.motion.constrained_delta,
+    "execution.check_every": lambda c: c.execution.check_every,
 }
 
 

@@ -5,9 +5,11 @@
 * the arm + hand URDF (``robot.ARM_URDF``, implicit cylinders), the hand's swivels at the plan's preshape and the
   fingers open (proximal and distal at 0) — or, while an object is carried, closed onto it;
 * the floor and the tables of the scene spec (known furniture) as boxes from the floor up to ``top_z``;
-* every sensed object as a convex hull of its cloud together with that cloud projected straight down onto its
-  supporting table top (which fills the unseen back and bottom), in a frame of its own (the pick object's is the
-  sensed object frame of the plan, so that ``palm_in_object`` carries it).
+* every sensed object as a convex hull of its cloud (built by :mod:`jointpnp_cli.perceived_world`).
+
+It owns the validity of configurations (collisions, joint limits), the robot's kinematic queries in that client
+(palm pose, Jacobian, joint axes: the IK built on them is :func:`~jointpnp_cli.motion_straight.palm_ik`), the
+carried object and the bound of the dense re-checks (:meth:`MotionChecker.densify`).
 
 Every obstacle (the tables too, as hulls of their boxes) is inflated by ``margin`` (m): Bullet's collision margin
 rounds the hulls (an exact Minkowski sum with a ball). The carried object is not inflated itself, so every pair
@@ -31,17 +33,16 @@ depth (the last centimetres of an approach, a placement touching its surface).
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.spatial import ConvexHull, QhullError
 
 from jointpnp_cli import robot
 from jointpnp_cli.geometry import invert_transform, make_transform, matrix_to_quat
+from jointpnp_cli.perceived_world import Hull, object_hull, table_hull
 from jointpnp_cli.scene.spec import TableSpec
 from jointpnp_cli.sim.bullet import BulletClient, connect, pybullet
 from jointpnp_cli.sim.world import FLOOR_Z
@@ -49,9 +50,6 @@ from jointpnp_cli.sim.world import FLOOR_Z
 SELF, FLOOR, TABLE_PREFIX = "self", "floor", "table:"
 EXCLUDED_SELF_PAIRS = ((robot.ARM_LINKS[5], robot.ARM_LINKS[7]),)  # see the module docstring
 FINGER_STEP, FINGER_MAX = 0.05, 2.2  # rad: closing the fingers onto a carried object in steps, at most this far
-IK_ITERS, IK_DAMPING, IK_POS_TOL, IK_ROT_TOL = 30, 0.01, 1e-4, 1e-3  # palm_ik: iterations, damping, tolerances
-IK_NUDGE = 0.04  # rad: palm_ik's restarts from a stalled (singular) seed
-_NUDGES = np.array([[0, 1, 0, 1, 0, 1, 0], [0, -1, 0, -1, 0, -1, 0], [1, 1, 1, 1, 1, 1, 1], [-1, 1, -1, -1, 1, -1, 1]])
 CARRIED_INFLATION = 0.0  # m: the carried hull is not inflated (the obstacles it passes are: one margin per pair)
 CARRIED_MASS = 1.0  # kg: the pick object's body is dynamic so that Bullet checks it against the static world
 ARM_LOWER, ARM_UPPER = np.array(robot.ARM_LOWER), np.array(robot.ARM_UPPER)
@@ -73,40 +71,6 @@ class Allowance:
 
 
 STRICT = Allowance()
-
-
-@dataclass(frozen=True)
-class Hull:
-    """A sensed object's collision hull: ``vertices`` (M, 3) m in its body frame, whose world pose is ``pose``
-    (4, 4)."""
-
-    name: str
-    pose: np.ndarray
-    vertices: np.ndarray
-
-
-def supporting_top(points: np.ndarray, tables: Sequence[TableSpec]) -> float:
-    """Top z (m) of the highest table whose footprint holds the cloud's (N, 3) mean xy; the cloud's lowest z if
-    none does."""
-    x, y = points[:, :2].mean(0)
-    tops = [t.top_z for t in tables if t.contains((float(x), float(y)))]
-    return max(tops) if tops else float(points[:, 2].min())
-
-
-def object_hull(name: str, points: np.ndarray, tables: Sequence[TableSpec], frame: np.ndarray | None = None) -> Hull:
-    """The hull of a world cloud (N ≥ 1, 3) and its projection onto the supporting table top, expressed in
-    ``frame`` (4, 4, world; default: axis-aligned at the cloud's mean). Degenerate clouds are jittered by Qhull."""
-    pts = np.asarray(points, dtype=float)
-    floor = np.column_stack([pts[:, :2], np.full(len(pts), min(supporting_top(pts, tables), pts[:, 2].min()))])
-    both = np.concatenate([pts, floor])
-    if frame is None:
-        frame = make_transform(both.mean(0))
-    local = (both - frame[:3, 3]) @ frame[:3, :3]
-    try:
-        verts = local[ConvexHull(local).vertices]
-    except QhullError:
-        verts = local[ConvexHull(local, qhull_options="QJ").vertices]
-    return Hull(name, np.asarray(frame, dtype=float), verts)
 
 
 def _quat(rot: np.ndarray) -> list[float]:
@@ -187,10 +151,7 @@ class MotionChecker:
         plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid)
         self.names[p.createMultiBody(0, plane, basePosition=[0, 0, FLOOR_Z + m], physicsClientId=cid)] = FLOOR
         for t in tables:  # a box from the floor to the top, as a hull so that it is inflated like the objects
-            size = np.array([t.size[0], t.size[1], t.top_z - FLOOR_Z])
-            pose = make_transform([t.center[0], t.center[1], (t.top_z + FLOOR_Z) / 2])
-            corners = np.array(list(itertools.product((-0.5, 0.5), repeat=3))) * size
-            self.names[self._add_hull(Hull(table_name(t.name), pose, corners), False)] = table_name(t.name)
+            self.names[self._add_hull(table_hull(table_name(t.name), t), False)] = table_name(t.name)
 
     def _add_hull(self, hull: Hull, dynamic: bool) -> int:
         p, cid = pybullet, self.cid
@@ -258,29 +219,6 @@ class MotionChecker:
         ang = pybullet.calculateJacobian(self.robot, self.palm_link, [0.0, 0.0, 0.0], pos, zeros, zeros,
                                          physicsClientId=self.cid)[1]  # fmt: skip
         return np.array(ang)[:, :7]
-
-    def palm_ik(self, q: JointVector, pos: np.ndarray, rot: np.ndarray) -> np.ndarray | None:
-        """Damped least-squares palm IK from ``q`` (7,) to position ``pos`` (3,) m and orientation ``rot`` (3, 3),
-        world, within the joint limits; None unless within 0.1 mm and 1 mrad. Meant for small moves (a straight
-        segment's next waypoint), so the solution stays on ``q``'s branch; where the iterations stall (a stretched,
-        singular arm) they restart from ``q`` nudged by ``IK_NUDGE`` rad (fixed directions)."""
-        start = np.asarray(q, dtype=float)
-        for nudge in (np.zeros(7), *(IK_NUDGE * d for d in _NUDGES)):
-            x = self._dls(np.clip(start + nudge, ARM_LOWER, ARM_UPPER), pos, rot)
-            if x is not None:
-                return x
-        return None
-
-    def _dls(self, x: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> np.ndarray | None:
-        for _ in range(IK_ITERS):
-            pose = self.palm_pose(x)
-            d = rot @ pose[:3, :3].T
-            err = np.r_[pos - pose[:3, 3], 0.5 * np.array([d[2, 1] - d[1, 2], d[0, 2] - d[2, 0], d[1, 0] - d[0, 1]])]
-            if np.linalg.norm(err[:3]) < IK_POS_TOL and np.linalg.norm(err[3:]) < IK_ROT_TOL:
-                return x
-            jac = self.palm_jacobian(x)
-            x = np.clip(x + jac.T @ np.linalg.solve(jac @ jac.T + IK_DAMPING**2 * np.eye(6), err), ARM_LOWER, ARM_UPPER)
-        return None
 
     def vertical_in_palm(self, q: JointVector) -> np.ndarray:
         """The world vertical (3,) expressed in the palm frame at ``q`` (Rᵀ e_z, the last row of R)."""

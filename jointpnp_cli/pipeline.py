@@ -30,7 +30,8 @@ from jointpnp_cli.planning.costs import from_scene, likelihood
 from jointpnp_cli.planning.plan import PickPlacePlan, plan_observed, render_plan, torch_threads, write_plan
 from jointpnp_cli.records import TrialRecord
 from jointpnp_cli.scene.spec import SceneSpec
-from jointpnp_cli.sim.execute import Execution, execute
+from jointpnp_cli.sim.execute import execute
+from jointpnp_cli.sim.execution_record import Execution
 from jointpnp_cli.sim.outcome import Outcome, judge
 from jointpnp_cli.sim.trajectory import PickPlaceMotion
 from jointpnp_cli.sim.world import World

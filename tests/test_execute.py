@@ -1,4 +1,4 @@
-"""Execution of a pick and place by physics (sim/execute.py) and its judgement (sim/outcome.py).
+"""Execution of a pick and place by physics (sim/execute.py, sim/timing.py) and its judgement (sim/outcome.py).
 
 The motions are scripted here, without the planner: a top grasp of the quickstart scene's sugar box
 (0.09 × 0.04 × 0.175 m at (0.45, −0.32)), IK by ``ArmKinematics.ik``, joint interpolation from home to the
@@ -22,9 +22,11 @@ from jointpnp_cli.config import REPO_ROOT, Config
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.kinematics import ArmKinematics
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, load_scene
-from jointpnp_cli.sim.execute import Execution, StepHook, StepInfo, execute, sample_segment, segment_duration
+from jointpnp_cli.sim.execute import StepHook, StepInfo, execute
+from jointpnp_cli.sim.execution_record import Execution
 from jointpnp_cli.sim.hand import HandState
 from jointpnp_cli.sim.outcome import Outcome, judge, outside_distance, tilt_from
+from jointpnp_cli.sim.timing import sample_segment, segment_duration
 from jointpnp_cli.sim.trajectory import PickPlaceMotion, Segment
 from jointpnp_cli.sim.world import World
 

@@ -17,7 +17,8 @@ import torch
 from jointpnp_cli import robot
 from jointpnp_cli.kinematics import ArmKinematics
 from jointpnp_cli.motion import MotionError, MotionFailure, MotionPlanner, plan_pick_place, tilt
-from jointpnp_cli.motion_checker import STRICT, Allowance, MotionChecker, object_hull
+from jointpnp_cli.motion_checker import STRICT, Allowance, MotionChecker
+from jointpnp_cli.perceived_world import object_hull
 from jointpnp_cli.scene.spec import TableSpec
 from jointpnp_cli.schemas.motion import MotionConfig
 from jointpnp_cli.sim.bullet import connect, pybullet

@@ -18,11 +18,15 @@ class MotionConfig:
     margin: float = 0.005  # m: obstacles are inflated by this in the checker
     orientation_tol: float = 0.2  # rad: transfer keeps the palm tilt (about horizontal axes) within this
     constrained: bool = True  # transfer with OMPL's projected constrained planning (else free, re-checked)
+    constrained_planner: str = "BKPIECE1"  # OMPL planner on the manifold (RRTConnect: 0.3-5 s where it takes 0.2-0.9)
+    constrained_delta: float = 0.1  # rad: step along the manifold of OMPL's projected state space (0.05: 1.5× slower)
+    search_clearance: float = 0.01  # m: OMPL searches see the obstacles grown by this (unless an end is then invalid)
     pregrasp_offset: float = 0.10  # m back along palm +x from the grasp
     lift: float = 0.12  # m straight up after closing
     preplace_offset: float = 0.10  # m above the place pose
     retract: float = 0.10  # m back along palm −x after release
     straight_step: float = 0.005  # m between the IK waypoints of a straight segment
+    place_touch: float = 0.005  # m: near the place pose its table may be penetrated by ``margin`` plus this
     seed: int = 0  # OMPL's RNG seed is seed + the trial seed
 
 
@@ -43,6 +47,10 @@ class ExecutionConfig:
     open_s: float = 1.2  # s to open them
     settle_s: float = 1.0  # s after release before the placement is judged
     hold_s: float = 0.3  # s still after the lift
+    check_every: int = 12  # physics steps between checks for a lost object and of object speeds (20 Hz at 240 Hz)
+    lost_slip: float = 0.03  # m the object must move in the palm frame (with no hand contact) to count as lost
+    blocked_tol: float = 0.05  # rad: the arm ending a segment farther than this from its end is blocked
+    explosion_speed: float = 5.0  # m/s: an object faster than this was thrown by the solver (grasp-physics.md §1.4)
 
 
 @dataclass

@@ -5,18 +5,17 @@ at the motion's start (home): preshape → ``to_pregrasp`` → ``approach`` → 
 ``transfer`` → ``descend`` → ``open`` → ``retract`` → ``settle``. The object is held by friction alone (never a
 constraint between hand and object); the hand is actuated by :class:`HandController` (setting V4).
 
-Timing of a segment (its waypoints ``q`` (N, 7) rad, joined by straight lines in joint space): one min-jerk
-profile over the whole segment. A free segment is parametrised by the largest joint change between waypoints,
-so its peak speed (fastest joint) is ``execution.joint_speed``; a straight one by waypoint index (its IK
-waypoints are equally spaced along the palm's line) and lasts ``length_m / straight_speed`` (the mean palm
-speed). Either is slowed where a joint would pass its URDF velocity limit. Every physics step the 7 arm joints
-get a POSITION_CONTROL target and a feed-forward velocity, with motor forces of the URDF torque limits ×
+This module owns the runner: the phases in order, the arm's control and the stop conditions. A segment's targets
+per physics step come from :mod:`jointpnp_cli.sim.timing`; what happened is recorded as the
+:class:`~jointpnp_cli.sim.execution_record.Execution` it returns. Every physics step the 7 arm joints get a
+POSITION_CONTROL target and a feed-forward velocity, with motor forces of the URDF torque limits ×
 ``arm_force_scale`` and the config's position and velocity gains.
 
-While the object is carried (lift, hold, transfer, descend) the execution checks every ``CHECK_EVERY`` steps
-whether it is lost: no hand link touches it and it has moved ``LOST_SLIP`` m in the palm frame since the end of
-the close. A lost object, or an arm that cannot reach a segment's end (``BLOCKED_TOL`` rad), stops the motion
-early: the arm holds where it is and the world settles for ``settle_s`` so that the outcome can be judged.
+While the object is carried (lift, hold, transfer, descend) the execution checks every ``execution.check_every``
+steps whether it is lost: no hand link touches it and it has moved ``execution.lost_slip`` m in the palm frame
+since the end of the close. A lost object, or an arm that cannot reach a segment's end (``execution.blocked_tol``
+rad), stops the motion early: the arm holds where it is and the world settles for ``settle_s`` so that the
+outcome can be judged.
 """
 
 from __future__ import annotations
@@ -24,9 +23,9 @@ from __future__ import annotations
 import functools
 import math
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -35,7 +34,9 @@ from jointpnp_cli.config import Config
 from jointpnp_cli.geometry import Pose, quat_to_matrix
 from jointpnp_cli.schemas.motion import ExecutionConfig
 from jointpnp_cli.sim.bullet import pybullet
-from jointpnp_cli.sim.hand import HandController, link_index, min_jerk
+from jointpnp_cli.sim.execution_record import Execution, PhaseRecord
+from jointpnp_cli.sim.hand import HandController, link_index
+from jointpnp_cli.sim.timing import sample_segment
 from jointpnp_cli.sim.trajectory import PickPlaceMotion, Segment
 from jointpnp_cli.sim.world import World
 
@@ -45,12 +46,6 @@ if TYPE_CHECKING:
 PHASES = ("to_pregrasp", "approach", "close", "lift", "hold", "transfer", "descend", "touchdown", "relax", "open",
           "retract", "settle")  # fmt: skip
 CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
-CHECK_EVERY = 12  # physics steps between checks for a lost object (20 Hz)
-LOST_SLIP = 0.03  # m the object must have moved in the palm frame (with no hand contact) to count as lost
-BLOCKED_TOL = 0.05  # rad: the arm ending a segment farther than this from its end is blocked
-MIN_SEGMENT_S = 0.05  # s: the shortest segment duration (a single-waypoint segment takes no time)
-MIN_JERK_PEAK = 1.875  # peak speed of a min-jerk profile / its mean speed
-EXPLOSION_SPEED = 5.0  # m/s: an object faster than this was thrown by the solver (grasp-physics.md §1.4)
 
 
 @dataclass(frozen=True)
@@ -66,137 +61,6 @@ class StepInfo:
 
 
 StepHook = Callable[[StepInfo], None]
-
-
-@dataclass(frozen=True)
-class PhaseRecord:
-    """One executed phase. ``sim_s``/``wall_s``: simulated and wall-clock seconds; ``poses``: every object's world
-    pose at the phase end; ``finger_contacts``: finger links touching the pick object then; arm tracking error
-    |q_cmd − q| in rad over the phase's steps and joints: ``tracking_max``, ``tracking_rms``, and the largest
-    joint's error at the end, ``tracking_end``; ``palm_error_m``: the palm's distance (m) from where the
-    commanded joints would put it, at the phase end; ``peak_speed``: the fastest object's linear speed (m/s),
-    sampled every ``CHECK_EVERY`` steps (> ``EXPLOSION_SPEED``: a simulation artefact, not a real motion)."""
-
-    name: str
-    sim_s: float
-    wall_s: float
-    poses: Mapping[str, Pose]
-    finger_contacts: tuple[str, ...]
-    tracking_max: float
-    tracking_rms: float
-    tracking_end: float
-    palm_error_m: float
-    peak_speed: float
-
-    def to_json(self) -> dict[str, Any]:
-        return {
-            "name": self.name, "sim_s": self.sim_s, "wall_s": self.wall_s,
-            "finger_contacts": list(self.finger_contacts), "tracking_max_rad": self.tracking_max,
-            "tracking_rms_rad": self.tracking_rms, "tracking_end_rad": self.tracking_end,
-            "palm_error_m": self.palm_error_m, "peak_speed_m_s": self.peak_speed,
-        }  # fmt: skip
-
-
-@dataclass(frozen=True)
-class Execution:
-    """A finished execution of ``pick``'s motion. ``start_poses``/``final_poses``: every object's world pose
-    before the motion and after the final settling; ``phases`` in execution order (a stopped execution ends
-    with the phase it stopped in, then ``settle``); ``stopped_in`` is that phase and ``stop_reason`` why
-    (``object_lost`` | ``arm_blocked``), both "" when the whole motion ran."""
-
-    pick: str
-    preshape: float
-    start_poses: Mapping[str, Pose]
-    phases: tuple[PhaseRecord, ...]
-    final_poses: Mapping[str, Pose]
-    stopped_in: str = ""
-    stop_reason: str = ""
-    start_offset: float = 0.0  # rad: the arm's distance from the motion's first waypoint before it started
-
-    @property
-    def completed(self) -> bool:
-        return not self.stopped_in
-
-    @property
-    def sim_s(self) -> float:
-        return float(sum(p.sim_s for p in self.phases))
-
-    @property
-    def wall_s(self) -> float:
-        return float(sum(p.wall_s for p in self.phases))
-
-    @property
-    def tracking_max(self) -> float:
-        """Largest arm tracking error (rad) over every phase."""
-        return max((p.tracking_max for p in self.phases), default=0.0)
-
-    @property
-    def peak_speed(self) -> float:
-        """Fastest object speed (m/s) seen; above ``EXPLOSION_SPEED`` the physics blew up somewhere."""
-        return max((p.peak_speed for p in self.phases), default=0.0)
-
-    @property
-    def exploded(self) -> bool:
-        return self.peak_speed > EXPLOSION_SPEED
-
-    def phase(self, name: str) -> PhaseRecord | None:
-        """The record of phase ``name``, None when it was not reached."""
-        return next((p for p in self.phases if p.name == name), None)
-
-    def to_json(self) -> dict[str, Any]:
-        return {
-            "pick": self.pick, "preshape": self.preshape, "completed": self.completed,
-            "stopped_in": self.stopped_in, "stop_reason": self.stop_reason, "sim_s": self.sim_s,
-            "wall_s": self.wall_s, "tracking_max_rad": self.tracking_max, "start_offset_rad": self.start_offset,
-            "peak_speed_m_s": self.peak_speed, "exploded": self.exploded,
-            "phases": [p.to_json() for p in self.phases],
-        }  # fmt: skip
-
-
-# ----------------------------------------------------------------------------- time parametrisation
-
-
-def segment_duration(seg: Segment, ex: ExecutionConfig) -> float:
-    """Seconds to execute ``seg`` before the velocity-limit check (module docstring); 0 for one waypoint."""
-    if len(seg.q) < 2:
-        return 0.0
-    if seg.straight and seg.length_m is not None:
-        return max(seg.length_m / ex.straight_speed, MIN_SEGMENT_S)
-    joint_len = float(np.abs(np.diff(seg.q, axis=0)).max(axis=1).sum())  # rad, the fastest joint's travel
-    return max(MIN_JERK_PEAK * joint_len / ex.joint_speed, MIN_SEGMENT_S)
-
-
-def _path_parameter(seg: Segment) -> np.ndarray:
-    """Normalised path parameter (N,) ∈ [0, 1] of the waypoints: index for straight segments, cumulative largest
-    joint change for free ones."""
-    steps = np.abs(np.diff(seg.q, axis=0)).max(axis=1)
-    if seg.straight:
-        steps = np.ones_like(steps)
-    u = np.concatenate([[0.0], np.cumsum(steps)])
-    return u / u[-1] if u[-1] > 0 else np.linspace(0.0, 1.0, len(u))
-
-
-def sample_segment(seg: Segment, ex: ExecutionConfig, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """Joint targets ``(n, 7)`` rad and velocities ``(n, 7)`` rad/s, one per physics step of ``dt`` s, of ``seg``
-    (the last target is the segment's end). Empty arrays for a one-waypoint segment."""
-    duration = segment_duration(seg, ex)
-    if duration == 0.0:
-        return np.zeros((0, 7)), np.zeros((0, 7))
-    u = _path_parameter(seg)
-    keep = np.concatenate([[True], np.diff(u) > 1e-12])  # drop repeated waypoints (np.interp needs growth)
-    u, q = u[keep], seg.q[keep]
-    limits = np.asarray(robot.ARM_VELOCITY_LIMITS)
-    for _ in range(3):
-        n = max(1, math.ceil(duration / dt))
-        s = min_jerk(np.arange(1, n + 1) / n)
-        targets = np.stack([np.interp(s, u, q[:, j]) for j in range(7)], axis=1)
-        velocities = np.gradient(np.vstack([seg.q[:1], targets]), dt, axis=0)[1:]
-        velocities[-1] = 0.0
-        ratio = float((np.abs(velocities).max(axis=0) / limits).max())
-        if ratio <= 1.0:
-            break
-        duration *= ratio * 1.05
-    return targets, velocities
 
 
 # ----------------------------------------------------------------------------- the runner
@@ -268,7 +132,7 @@ class _Runner:
         assert ph is not None
         q = np.array([s[0] for s in self.client.getJointStates(self.robot, self.world.arm_joints)])
         ph.track(np.abs(q - self.q_cmd))
-        if ph.steps % CHECK_EVERY == 0:
+        if ph.steps % self.ex.check_every == 0:
             speeds = [self.world.object_speed(n) for n in self.world.body_ids]
             ph.peak_speed = max(ph.peak_speed, *speeds, 0.0)
         if self.hook is not None and self.step_count % self.hook_every == 0:
@@ -309,10 +173,10 @@ class _Runner:
         return quat_to_matrix(palm.quat).T @ (obj.position - palm.position)
 
     def lost(self) -> bool:
-        """The carried object is gone: no hand link touches it and it moved ``LOST_SLIP`` in the palm frame."""
+        """The carried object is gone: no hand link touches it and it moved ``lost_slip`` in the palm frame."""
         if self.grip is None or self.hand.hand_contacts(self.body):
             return False
-        return bool(np.linalg.norm(self.object_in_palm() - self.grip) > LOST_SLIP)
+        return bool(np.linalg.norm(self.object_in_palm() - self.grip) > self.ex.lost_slip)
 
     # -- phases
 
@@ -324,7 +188,7 @@ class _Runner:
         for k in range(len(targets)):
             self.command(targets[k], velocities[k])
             self.step()
-            if carry and (k + 1) % CHECK_EVERY == 0 and self.lost():
+            if carry and (k + 1) % self.ex.check_every == 0 and self.lost():
                 self.stop_reason = "object_lost"
                 break
         ok = not self.stop_reason and self._reached(seg.end)
@@ -354,7 +218,7 @@ class _Runner:
         return any(c[2] != self.robot for c in contacts)
 
     def _reached(self, q_end: np.ndarray) -> bool:
-        if float(np.abs(self.world.arm_q() - q_end).max()) <= BLOCKED_TOL:
+        if float(np.abs(self.world.arm_q() - q_end).max()) <= self.ex.blocked_tol:
             return True
         self.stop_reason = "arm_blocked"
         return False
@@ -365,7 +229,7 @@ class _Runner:
         self.command(self.q_cmd, np.zeros(7))
         for k in range(max(0, round(seconds / self.dt))):
             self.step()
-            if check and (k + 1) % CHECK_EVERY == 0 and self.lost():
+            if check and (k + 1) % self.ex.check_every == 0 and self.lost():
                 self.stop_reason = "object_lost"
                 break
         self.end()
@@ -407,9 +271,8 @@ def execute(
     stopped = run.records[-1].name if run.stop_reason else ""
     run.command(world.arm_q() if run.stop_reason else run.q_cmd, np.zeros(7))
     run.still("settle", cfg.execution.settle_s)
-    return Execution(
-        pick, motion.preshape, start_poses, tuple(run.records), world.object_poses(), stopped, run.stop_reason, offset
-    )
+    return Execution(pick, motion.preshape, start_poses, tuple(run.records), world.object_poses(), stopped,
+                     run.stop_reason, offset, cfg.execution.explosion_speed)  # fmt: skip
 
 
 def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:

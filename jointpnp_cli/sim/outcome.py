@@ -33,7 +33,7 @@ from jointpnp_cli.config import Config
 from jointpnp_cli.geometry import Pose, quat_to_matrix
 from jointpnp_cli.scene.spec import SceneSpec, TaskSpec
 from jointpnp_cli.schemas.motion import OutcomeConfig
-from jointpnp_cli.sim.execute import Execution
+from jointpnp_cli.sim.execution_record import Execution
 from jointpnp_cli.sim.world import World
 
 Likelihood = Callable[[np.ndarray], float]
