@@ -4,8 +4,9 @@ runner and report that write and read it.
 ``status`` is one of :data:`STATUSES`: ``ok`` (the plan was executed; grasp/place success say how it went),
 ``plan_failed`` (no feasible plan), ``motion_failed`` (no motion for any tried plan), ``exec_failed`` (the
 simulation could not run the motion), ``timeout`` and ``error`` (set by the runner). ``failure_stage`` is
-``plan``, ``motion``, ``grasp``, ``transfer``, ``place``, … and ``failure_reason`` a short code
-(``no_motion_to_pregrasp``, ``dropped_in_transfer``, ``fell_over``, …), both empty on success.
+``sense``, ``plan``, ``motion``, ``close``, ``lift``, ``transfer``, ``descend``, ``place``, ``execute`` or
+``runner`` (timeouts, dead workers) and ``failure_reason`` a short code (``no_motion_to_pregrasp``,
+``dropped_in_transfer``, ``fell_over``, …), both empty on success.
 """
 
 from __future__ import annotations
