@@ -53,7 +53,6 @@ PHASES = [
 
 @pytest.fixture(scope="module")
 def kin() -> ArmKinematics:
-    torch.set_num_threads(1)
     return ArmKinematics()
 
 

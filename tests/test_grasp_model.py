@@ -4,7 +4,6 @@ samples, checkpoints."""
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -24,15 +23,6 @@ from jointpnp_cli.grasp.model import (
 SMALL = GraspModelConfig(
     channels=[4, 8, 8], feature_dim=16, object_hidden=16, grasp_hidden=16, head_hidden=16, prior_hidden=16
 )
-
-
-@pytest.fixture(autouse=True)
-def one_thread() -> Iterator[None]:
-    """Tiny networks: one torch thread is faster, and far faster when other jobs load the cores."""
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
 
 
 def _views(n: int, seed: int = 0) -> tuple[torch.Tensor, torch.Tensor]:

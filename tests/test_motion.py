@@ -32,14 +32,6 @@ Q_LEFT = np.array([-0.8, 0.9, 0.0, -1.2, 0.0, 1.0, 0.0])  # palm low in front, t
 Q_RIGHT = Q_LEFT * np.array([-1, 1, 1, 1, 1, 1, 1])
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _one_thread() -> Iterator[None]:
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
-
-
 @pytest.fixture(scope="module")
 def kin() -> ArmKinematics:
     return ArmKinematics()

@@ -67,16 +67,11 @@ def _heuristic_data(seed: int, n_boxes: int = 12, per_box: int = 60) -> _Data:
 
 @pytest.fixture(scope="module")
 def checkpoint(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    try:
-        mcfg = GraspModelConfig(channels=[4, 8, 8], feature_dim=16, object_hidden=32, grasp_hidden=32, head_hidden=32,
-                                prior_hidden=32)  # fmt: skip
-        tcfg = GraspTrainConfig(epochs=4, prior_epochs=60, views_per_batch=4)
-        train, val = ViewData.from_dataset(_heuristic_data(0)), ViewData.from_dataset(_heuristic_data(1, 3))
-        model, _ = fit_model(mcfg, tcfg, train, val, torch.device("cpu"))
-    finally:
-        torch.set_num_threads(before)
+    mcfg = GraspModelConfig(channels=[4, 8, 8], feature_dim=16, object_hidden=32, grasp_hidden=32, head_hidden=32,
+                            prior_hidden=32)  # fmt: skip
+    tcfg = GraspTrainConfig(epochs=4, prior_epochs=60, views_per_batch=4)
+    train, val = ViewData.from_dataset(_heuristic_data(0)), ViewData.from_dataset(_heuristic_data(1, 3))
+    model, _ = fit_model(mcfg, tcfg, train, val, torch.device("cpu"))
     return save_checkpoint(model, tmp_path_factory.mktemp("ckpt") / "grasp_voxel.pt")
 
 

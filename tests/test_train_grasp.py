@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -33,15 +32,6 @@ from jointpnp_cli.grasp.train import ViewData, binary_metrics, class_weights, ev
 SMALL = GraspModelConfig(
     channels=[4, 8, 8], feature_dim=16, object_hidden=32, grasp_hidden=32, head_hidden=32, prior_hidden=32
 )
-
-
-@pytest.fixture(autouse=True)
-def one_thread() -> Iterator[None]:
-    """Tiny networks: one torch thread is faster, and far faster when other jobs load the cores."""
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
 
 
 @pytest.fixture(scope="module")

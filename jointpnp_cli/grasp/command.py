@@ -244,10 +244,20 @@ def write_outputs(
         )
     }
     path = save_checkpoint(model, out_dir / name, meta)
-    result["checkpoint"] = str(path)
+    result["checkpoint"] = _relative(path)
     result["checkpoint_mb"] = path.stat().st_size / 1e6
     json_path = path.with_suffix(".json")
     json_path.write_text(json.dumps(result, indent=2) + "\n")
     console.print(summary_table(result))
     console.print(f"wrote {path} ({result['checkpoint_mb']:.2f} MB) and {json_path}")
     return result
+
+
+def _relative(path: Path) -> str:
+    """``path`` relative to the repository when it lies inside it (no machine paths in committed metadata)."""
+    from jointpnp_cli.config import REPO_ROOT
+
+    try:
+        return str(path.resolve().relative_to(REPO_ROOT))
+    except ValueError:
+        return str(path)
