@@ -1,6 +1,6 @@
 """Motion planning (``jointpnp_cli.motion``, ``jointpnp_cli.motion_checker``): the perceived-world checker, free
 OMPL paths re-checked densely by independent code, typed failures within the time budget, the orientation-held
-transfer, straight segments, the carried object, and a full pick and place on the quickstart scene."""
+transfer, straight segments and the carried object (the whole pick and place: ``test_motion_pick_place.py``)."""
 
 from __future__ import annotations
 
@@ -16,13 +16,12 @@ import torch
 
 from jointpnp_cli import robot
 from jointpnp_cli.kinematics import ArmKinematics
-from jointpnp_cli.motion import MotionError, MotionFailure, MotionPlanner, plan_pick_place, tilt
+from jointpnp_cli.motion import MotionError, MotionPlanner, tilt
 from jointpnp_cli.motion_checker import STRICT, Allowance, MotionChecker
 from jointpnp_cli.perceived_world import object_hull
 from jointpnp_cli.scene.spec import TableSpec
 from jointpnp_cli.schemas.motion import MotionConfig
 from jointpnp_cli.sim.bullet import connect, pybullet
-from jointpnp_cli.sim.trajectory import PickPlaceMotion
 
 pytestmark = pytest.mark.sim
 QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"
@@ -345,60 +344,3 @@ def test_a_blocked_straight_segment_is_a_typed_failure(kin) -> None:
             planner.straight(q_grasp, np.array([0.0, 0.0, 0.12]), False, ("lift_blocked", "lift_blocked"),
                              lambda d: STRICT)  # fmt: skip
     assert err.value.reason == "lift_blocked" and "lid" in err.value.detail
-
-
-# ----------------------------------------------------------------------------- the whole pick and place
-
-
-@pytest.fixture(scope="module")
-def quickstart():
-    """The quickstart scene planned by the joint method (shipped grasp model), and its observation."""
-    from jointpnp_cli.config import compose
-    from jointpnp_cli.perception import sense
-    from jointpnp_cli.planning.plan import plan_scene
-    from jointpnp_cli.scene.spec import load_scene
-
-    cfg = compose([])
-    scene = load_scene(QUICKSTART)
-    plan, world = plan_scene(scene, "joint", cfg)
-    try:
-        obs = sense(world, cfg, np.random.default_rng(cfg.seed))  # the same views the planner saw
-    finally:
-        world.close()
-    if not plan.feasible:
-        pytest.skip(f"the quickstart plan is not feasible ({plan.status}: {plan.reason})")
-    return scene, cfg, plan, obs
-
-
-def test_plan_pick_place_on_quickstart_joins_up(quickstart) -> None:
-    scene, cfg, plan, obs = quickstart
-    motion = plan_pick_place(plan, scene, obs, cfg.robot.home, cfg, seed=0)
-    assert isinstance(motion, PickPlaceMotion), motion
-    segments = motion.segments()
-    assert [s.name for s in segments] == ["to_pregrasp", "approach", "lift", "transfer", "descend", "retract"]
-    np.testing.assert_array_equal(segments[0].start, cfg.robot.home)
-    for a, b in itertools.pairwise(segments):
-        np.testing.assert_array_equal(a.end, b.start, err_msg=f"{a.name} → {b.name}")
-    np.testing.assert_array_equal(motion.approach.end, plan.q_grasp)
-    np.testing.assert_array_equal(motion.descend.end, plan.q_place)
-    assert [s.straight for s in segments] == [False, True, True, False, True, True]
-    assert set(motion.times) >= {"checker", "to_pregrasp", "approach", "lift", "transfer", "descend", "total"}
-    again = plan_pick_place(plan, scene, obs, cfg.robot.home, cfg, seed=0)
-    assert isinstance(again, PickPlaceMotion)
-    assert all(np.array_equal(a.q, b.q) for a, b in zip(segments, again.segments(), strict=True))
-
-
-def test_plan_pick_place_names_a_home_in_collision(quickstart) -> None:
-    scene, cfg, plan, obs = quickstart
-    q_home = np.array(plan.q_grasp) + np.array([0.0, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0])  # down into the pick table
-    failure = plan_pick_place(plan, scene, obs, q_home, cfg, seed=0)
-    assert isinstance(failure, MotionFailure)
-    assert (failure.stage, failure.reason) == ("to_pregrasp", "start_in_collision")
-
-
-def test_plan_pick_place_without_a_solution_is_a_typed_failure(quickstart) -> None:
-    from dataclasses import replace
-
-    scene, cfg, plan, obs = quickstart
-    failure = plan_pick_place(replace(plan, q_place=None, status="infeasible"), scene, obs, cfg.robot.home, cfg)
-    assert isinstance(failure, MotionFailure) and failure.reason == "no_plan"
