@@ -14,7 +14,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -24,6 +24,7 @@ import numpy as np
 import torch
 
 from jointpnp_cli.config import Config, to_yaml
+from jointpnp_cli.geometry import Pose
 from jointpnp_cli.motion import MotionFailure, plan_pick_place
 from jointpnp_cli.perception import Observation, SensingError, sense
 from jointpnp_cli.planning.costs import from_scene, likelihood
@@ -169,7 +170,7 @@ def _execute(
     )
 
 
-def achieved_likelihood(scene: SceneSpec, obs: Observation, before: dict[str, Any]) -> Any:
+def achieved_likelihood(scene: SceneSpec, obs: Observation, before: dict[str, Pose]) -> Callable[[np.ndarray], float]:
     """``G(pose)`` of an achieved object pose (the true body pose, 4×4): the sensed object frame is carried by the
     body's motion since sensing, so the achieved pose is measured in the planner's own frame convention."""
     task = from_scene(scene, [float(d) for d in obs.object_frame.dims])

@@ -1,5 +1,6 @@
-"""Shared test set-up: one torch thread everywhere. The tests' networks and batches are tiny, and with two threads
-torch's workers slow down 10–100× whenever the other core is busy (pytest -n 2 keeps both busy)."""
+"""Shared test set-up: the arm's kinematics (one per session), and one torch thread everywhere. The tests'
+networks and batches are tiny, and with two threads torch's workers slow down 10–100× whenever the other core is
+busy (pytest -n 2 keeps both busy)."""
 
 from __future__ import annotations
 
@@ -8,6 +9,8 @@ from collections.abc import Iterator
 import pytest
 import torch
 
+from jointpnp_cli.kinematics import ArmKinematics
+
 
 @pytest.fixture(scope="session", autouse=True)
 def one_torch_thread() -> Iterator[None]:
@@ -15,3 +18,9 @@ def one_torch_thread() -> Iterator[None]:
     torch.set_num_threads(1)
     yield
     torch.set_num_threads(before)
+
+
+@pytest.fixture(scope="session")
+def kin() -> ArmKinematics:
+    """The arm's batched FK/IK (torch, CPU, float64)."""
+    return ArmKinematics()

@@ -52,11 +52,6 @@ PHASES = [
 
 
 @pytest.fixture(scope="module")
-def kin() -> ArmKinematics:
-    return ArmKinematics()
-
-
-@pytest.fixture(scope="module")
 def cfg() -> Config:
     return Config()
 

@@ -28,11 +28,6 @@ from jointpnp_cli.planning.init import (
 from jointpnp_cli.planning.problem import invert, transform_points_t
 
 
-@pytest.fixture(scope="module")
-def kin() -> ArmKinematics:
-    return ArmKinematics()
-
-
 def test_fft_correlation_equals_direct_correlation() -> None:
     """Σ_layers Σ_u K[u]·Occ[c + u] by FFT (one spectrum of the map, any kernel) = by shifting, outside free."""
     scene, cfg = make_scene(), planning_config()

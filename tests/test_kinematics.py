@@ -19,11 +19,6 @@ F64 = torch.float64
 
 
 @pytest.fixture(scope="module")
-def kin() -> ArmKinematics:
-    return ArmKinematics()
-
-
-@pytest.fixture(scope="module")
 def sim() -> Iterator[tuple[BulletClient, int, dict[str, int]]]:
     """Own DIRECT client with the arm loaded; link name → PyBullet link index."""
     c = BulletClient(connection_mode=pybullet.DIRECT)

@@ -31,11 +31,6 @@ Q_LEFT = np.array([-0.8, 0.9, 0.0, -1.2, 0.0, 1.0, 0.0])  # palm low in front, t
 Q_RIGHT = Q_LEFT * np.array([-1, 1, 1, 1, 1, 1, 1])
 
 
-@pytest.fixture(scope="module")
-def kin() -> ArmKinematics:
-    return ArmKinematics()
-
-
 def box_points(center: tuple[float, float, float], size: tuple[float, float, float]) -> np.ndarray:
     """The 8 corners (8, 3) of an axis-aligned box: a 'sensed' cloud whose hull is the box."""
     return np.asarray(center) + CORNERS * np.asarray(size)

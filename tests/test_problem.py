@@ -38,11 +38,6 @@ from jointpnp_cli.planning.problem import (
 
 
 @pytest.fixture(scope="module")
-def kin() -> ArmKinematics:
-    return ArmKinematics()
-
-
-@pytest.fixture(scope="module")
 def x0(kin: ArmKinematics) -> torch.Tensor:
     """Two decision vectors: a side grasp (perturbed), and place configurations near the place table."""
     q_grasp = side_grasp_q(kin)
