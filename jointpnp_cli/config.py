@@ -122,7 +122,8 @@ class PlanningConfig:
     table_clearance: float = 0.01  # palm shell and wrist spheres above every table top, at grasp and at place
     finger_table_clearance: float = -0.02  # finger sweeps vs the table (the sweep over-reaches the real fingers)
     rest_band: float = 0.02  # object centre height at place: rest height … rest height + rest_band
-    upright_tol_deg: float = 2.0  # SE(2) tasks: object z axis within this of world z
+    upright_tol_deg: float = 2.0  # SE(2) tasks: object z axis within this of world z (stack: some object axis)
+    stack_tol: float = 0.01  # stack tasks: the object's centre within this of the support's centre (x and y, m)
     temperature: float = 0.003  # soft-min temperature over points (m)
     joint_margin: float = 0.05  # rad: joint bounds are the limits shrunk by this
     object_points: int = 160  # carried-object points (surface of the pick object's SDF), at most
@@ -310,7 +311,8 @@ def _check_planning(pl: PlanningConfig) -> list[Problem]:
     if pl.method not in PLANNING_METHODS:
         out.append(Problem("config", key + "method", "one of " + ", ".join(PLANNING_METHODS), pl.method))
     counts = ("object_points", "grasp_samples", "n_inits", "place_candidates", "yaws", "ik_seeds", "sampling_n")
-    lengths = ("temperature", "prior_cell", "prior_height", "object_spacing", "palm_spacing", "finger_spacing")
+    lengths = ("temperature", "prior_cell", "prior_height", "object_spacing", "palm_spacing", "finger_spacing",
+               "stack_tol")  # fmt: skip
     for name in (*counts, "sampling_grasps", "sampling_refine", *lengths, "shell_spacing"):
         if getattr(pl, name) <= 0:
             out.append(Problem("config", key + name, "a positive number", str(getattr(pl, name))))

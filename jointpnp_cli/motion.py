@@ -92,10 +92,15 @@ class _StageFailure(Exception):
 
 
 def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: Config | MotionConfig,
-                    seed: int = 0) -> PickPlaceMotion | MotionFailure:  # fmt: skip
+                    seed: int = 0, support: tuple[str, ...] = ()) -> PickPlaceMotion | MotionFailure:  # fmt: skip
     """Motion for a :class:`~jointpnp_cli.planning.plan.PickPlacePlan` in the world perceived as ``obs``
     (:class:`~jointpnp_cli.perception.Observation`) with the tables of ``scene`` (:class:`SceneSpec`), from
-    ``q_home`` (7,) rad. ``times``: seconds per segment, ``checker`` (building the perceived world), ``total``."""
+    ``q_home`` (7,) rad. ``support``: sensed objects the placement rests on (a stack), which the descent and the
+    retract may touch like the placement table. ``times``: seconds per segment, ``checker`` (building the
+    perceived world), ``total``.
+
+    A plan that turns the object (SE(3), a stack) has different palm tilts at grasp and at place: its transfer is
+    planned free, not orientation-held."""
     mcfg = cfg.motion if isinstance(cfg, Config) else cfg
     stages = _Stages()
     needed = (plan.q_grasp, plan.q_place, plan.palm_in_object, plan.object_pick, plan.object_place)
@@ -107,7 +112,8 @@ def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: C
                                         mcfg.margin) as checker:  # fmt: skip
         stages.times["checker"] = time.perf_counter() - t
         try:
-            segments = _plan_segments(MotionPlanner(checker, mcfg, seed), plan, scene, obs, np.asarray(q_home), stages)
+            segments = _plan_segments(MotionPlanner(checker, mcfg, seed), plan, scene, obs, np.asarray(q_home), stages,
+                                      support)  # fmt: skip
         except _StageFailure as exc:
             return exc.failure
     stages.times["total"] = stages.elapsed()
@@ -115,7 +121,7 @@ def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: C
 
 
 def _plan_segments(mp: MotionPlanner, plan: Any, scene: Any, obs: Any, q_home: np.ndarray,
-                   stages: _Stages) -> dict[str, Segment]:  # fmt: skip
+                   stages: _Stages, support: tuple[str, ...] = ()) -> dict[str, Segment]:  # fmt: skip
     """The six segments, cheapest first; raises :class:`_StageFailure`."""
     ch, cfg, m = mp.checker, mp.cfg, mp.cfg.margin
     q_grasp, q_place = np.asarray(plan.q_grasp, dtype=float), np.asarray(plan.q_place, dtype=float)
@@ -123,7 +129,7 @@ def _plan_segments(mp: MotionPlanner, plan: Any, scene: Any, obs: Any, q_home: n
     up = np.array([0.0, 0.0, 1.0])
     xy = (float(plan.object_pick[0, 3]), float(plan.object_pick[1, 3]))
     pick_table = frozenset(table_name(t.name) for t in scene.tables if t.contains(xy))  # under the sensed object
-    place_touch = {table_name(scene.task.region): m + cfg.place_touch}
+    place_touch = {table_name(scene.task.region): m + cfg.place_touch} | {n: m + cfg.place_touch for n in support}
     if not ch.valid(q_home):
         detail = f"home configuration invalid: {ch.collisions(q_home)[:3]}"
         raise _StageFailure(MotionFailure("to_pregrasp", "start_in_collision", detail, stages.elapsed()))
@@ -143,7 +149,10 @@ def _plan_segments(mp: MotionPlanner, plan: Any, scene: Any, obs: Any, q_home: n
     to_pregrasp = stages.run("to_pregrasp", lambda: mp.free(q_home, approach[0], "no_motion_to_pregrasp"))
     ch.attach(q_grasp, plan.palm_in_object)
     vertical = ch.vertical_in_palm(q_grasp)
-    transfer = stages.run("transfer", lambda: mp.transfer(lift[-1], descend[0], vertical))
+    if tilt(ch, descend[0], vertical) > cfg.orientation_tol:  # the plan turns the object (SE(3)): free transfer
+        transfer = stages.run("transfer", lambda: mp.free(lift[-1], descend[0], "no_motion_to_preplace"))
+    else:
+        transfer = stages.run("transfer", lambda: mp.transfer(lift[-1], descend[0], vertical))
     ch.detach()
     return {
         "to_pregrasp": Segment("to_pregrasp", to_pregrasp),

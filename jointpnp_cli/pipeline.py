@@ -5,6 +5,15 @@ keeps the plan, the motion and the outcome, and writes the trial's files when gi
 ``outcome.json``, ``config.yaml`` and the pictures ``scene.png`` (before), ``grasp.png`` / ``place.png`` (the
 robot at the planned grasp and placement) and ``final.png`` (after the release and settling).
 
+A sequence task (``task.sequence``: several objects, placed in order on the same world) runs one *step* per
+object: sense (the arm is stowed for the cameras) → plan with the :class:`~jointpnp_cli.scene_model.SceneModel`
+kept since the first step (the placed objects' grids moved by their achieved motion, nothing rebuilt; on a stack
+the last block is the support) → motion from where the arm is → execute → judge. Each step's sensing also checks
+the model against a rebuild from that fresh sensing around the object placed before (:func:`agreement`); a
+final sensing checks the last one. The first failed step stops the sequence. Its files go to
+``steps/<k>_<object>/``; the trial's ``outcome.json`` lists the ``steps`` and ``strip.png`` puts their final
+pictures side by side (:mod:`jointpnp_cli.sequence`).
+
 When motion planning fails for the best plan, the method's next feasible solutions are tried, best first, up to
 ``pipeline.motion_retries`` plans in all (the paper's operator re-planned by hand). Every stage is timed.
 """
@@ -27,10 +36,19 @@ from jointpnp_cli.config import Config, to_yaml
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.motion import MotionFailure, plan_pick_place
 from jointpnp_cli.perception import Observation, SensingError, sense
-from jointpnp_cli.planning.costs import from_scene, likelihood
-from jointpnp_cli.planning.plan import PickPlacePlan, plan_observed, render_plan, torch_threads, write_plan
+from jointpnp_cli.planning.costs import PlacementTask, likelihood
+from jointpnp_cli.planning.plan import (
+    PickPlacePlan,
+    placement_task,
+    plan_observed,
+    render_plan,
+    torch_threads,
+    write_plan,
+)
 from jointpnp_cli.records import TrialRecord
 from jointpnp_cli.scene.spec import SceneSpec
+from jointpnp_cli.scene_model import Agreement, SceneModel, Surroundings, agreement
+from jointpnp_cli.sequence import sequence_record, write_strip
 from jointpnp_cli.sim.execute import execute
 from jointpnp_cli.sim.execution_record import Execution
 from jointpnp_cli.sim.outcome import Outcome, judge
@@ -43,7 +61,9 @@ PLAN_STAGES = ("sdf", "grasp_model", "init", "solve", "plan")
 
 @dataclass
 class Trial:
-    """Everything one trial produced (``record`` is the CSV row)."""
+    """Everything one trial (or one step of a sequence) produced (``record`` is the CSV row). A sequence's trial
+    has its ``steps``, each a :class:`Trial` of one object with the model ``check`` made after it; its plan,
+    motion and outcome fields are the last step's."""
 
     record: TrialRecord
     plan: PickPlacePlan | None = None
@@ -52,6 +72,9 @@ class Trial:
     execution: Execution | None = None
     outcome: Outcome | None = None
     files: list[Path] = field(default_factory=list)
+    steps: list[Trial] = field(default_factory=list)
+    check: Agreement | None = None
+    pick: str = ""
 
 
 def run_trial(
@@ -83,28 +106,94 @@ def trial(
         (out_dir / "config.yaml").write_text(to_yaml(cfg))
     with timed(times, "world"):
         world = World.build(scene, cfg)
+    picks = [o.name for o in scene.pick_objects]
     with world, torch_threads(cfg.planning.threads):
         _picture(world, cfg, out_dir, "scene.png", result, times)
-        _run_stages(world, scene, method, cfg, seed, out_dir, result, times)
+        if len(picks) == 1:
+            _run_stages(world, scene, picks[0], method, cfg, seed, out_dir, result, times)
+        else:
+            _run_sequence(world, scene, picks, method, cfg, seed, out_dir, result)
     times["total"] = time.perf_counter() - start
-    result.record = _with_times(result.record, times)
+    if result.steps:  # the stages' times are the steps' sums already
+        result.record = replace(result.record, total_time_s=times["total"])
+    else:
+        result.record = _with_times(result.record, times)
     if out_dir is not None:
         result.files.append(write_outcome(result, out_dir))
     return result
 
 
-def _run_stages(
-    world: World, scene: SceneSpec, method: str, cfg: Config, seed: int, out_dir: Path | None, result: Trial,
-    times: dict[str, float],
+def _run_sequence(
+    world: World, scene: SceneSpec, picks: list[str], method: str, cfg: Config, seed: int, out_dir: Path | None,
+    result: Trial,
 ) -> None:  # fmt: skip
-    """sense → plan → motion → execute → judge, filling ``result``; a stage that fails names itself and stops."""
+    """The steps of a sequence task, one per object of ``picks``, until one fails; fills ``result.steps``."""
+    rng = np.random.default_rng(seed)
+    model: SceneModel | None = None
+    moved: tuple[str, float] | None = None  # the last placed object and its model update's seconds
+    for k, name in enumerate(picks):
+        step = Trial(replace(result.record, seed=seed + k), pick=name)
+        result.steps.append(step)
+        step_dir = None if out_dir is None else out_dir / "steps" / f"{k + 1}_{name}"
+        times: dict[str, float] = {}
+        obs = _sense(world, cfg, rng, name, step, times)
+        if obs is None:
+            break
+        if model is None:
+            model = SceneModel.from_observation(scene, obs, cfg)
+        elif moved is not None:
+            result.steps[-2].check = agreement(model, obs, moved[0], cfg, moved[1])
+        around = model.surroundings(name)
+        before = world.object_poses()
+        _plan_to_outcome(world, scene, obs, method, cfg, seed + k, step_dir, step, times, around)
+        step.record = _with_times(step.record, times)
+        if not step.record.place_success:
+            break
+        moved = (name, model.move(name, world.object_pose(name).matrix() @ np.linalg.inv(before[name].matrix())))
+        model.placed.append(name)
+    if moved is not None and model is not None and moved[0] == picks[-1]:
+        final = _sense(world, cfg, rng, picks[-1], Trial(result.record), {})
+        if final is not None:
+            result.steps[-1].check = agreement(model, final, moved[0], cfg, moved[1])
+    last = result.steps[-1]
+    result.plan, result.motion, result.motion_failures = last.plan, last.motion, last.motion_failures
+    result.execution, result.outcome = last.execution, last.outcome
+    result.record = sequence_record(result.record, [s.record for s in result.steps], len(picks))
+    for s in result.steps:
+        result.files += s.files
+    if out_dir is not None:
+        result.files.append(render_scene(world, cfg, out_dir / "final.png"))
+        result.files += write_strip([s.files for s in result.steps], out_dir / "strip.png")
+
+
+def _sense(
+    world: World, cfg: Config, rng: np.random.Generator, pick: str, result: Trial, times: dict[str, float]
+) -> Observation | None:
+    """The cameras' observation with ``pick`` as the pick object, or None (``result`` says why)."""
     try:
         with timed(times, "sense"):
-            obs = sense(world, cfg, np.random.default_rng(seed))
+            return sense(world, cfg, rng, pick=pick)
     except SensingError as exc:
         result.record = replace(result.record, status="plan_failed", failure_stage="sense", failure_reason=str(exc))
-        return
-    plan = plan_observed(scene, obs, method, cfg, seed)
+        return None
+
+
+def _run_stages(
+    world: World, scene: SceneSpec, pick: str, method: str, cfg: Config, seed: int, out_dir: Path | None,
+    result: Trial, times: dict[str, float],
+) -> None:  # fmt: skip
+    """sense → plan → motion → execute → judge, filling ``result``; a stage that fails names itself and stops."""
+    obs = _sense(world, cfg, np.random.default_rng(seed), pick, result, times)
+    if obs is not None:
+        _plan_to_outcome(world, scene, obs, method, cfg, seed, out_dir, result, times)
+
+
+def _plan_to_outcome(
+    world: World, scene: SceneSpec, obs: Observation, method: str, cfg: Config, seed: int, out_dir: Path | None,
+    result: Trial, times: dict[str, float], around: Surroundings | None = None,
+) -> None:  # fmt: skip
+    """plan → motion (from where the arm is) → execute → judge, filling ``result``."""
+    plan = plan_observed(scene, obs, method, cfg, seed, around=around)
     times |= {k: v for k, v in plan.times.items() if k in PLAN_STAGES}
     result.plan = plan
     result.record = _with_plan(result.record, plan)
@@ -113,8 +202,9 @@ def _run_stages(
     if not plan.feasible:
         result.record = replace(result.record, status="plan_failed", failure_stage="plan", failure_reason=plan.status)
         return
+    stack = around.stack if around is not None else ()
     with timed(times, "motion"):
-        chosen = _motion(world, scene, obs, plan, cfg, seed, result)
+        chosen = _motion(world, scene, obs, plan, cfg, seed, result, stack)
     if chosen is None:
         worst = result.motion_failures[0] if result.motion_failures else None
         reason = worst.reason if worst else "no_motion"
@@ -123,17 +213,19 @@ def _run_stages(
     if out_dir is not None:
         with timed(times, "render"):
             result.files += render_plan(world, chosen, cfg, out_dir)
-    _execute(world, scene, obs, chosen, cfg, out_dir, result, times)
+    _execute(world, scene, obs, chosen, cfg, out_dir, result, times, around)
 
 
 def _motion(
-    world: World, scene: SceneSpec, obs: Observation, plan: PickPlacePlan, cfg: Config, seed: int, result: Trial
-) -> PickPlacePlan | None:
-    """The first of the plan's candidates with a full motion (``result.motion``), or None."""
-    home = np.asarray(cfg.robot.home, dtype=np.float64)
+    world: World, scene: SceneSpec, obs: Observation, plan: PickPlacePlan, cfg: Config, seed: int, result: Trial,
+    stack: tuple[str, ...] = (),
+) -> PickPlacePlan | None:  # fmt: skip
+    """The first of the plan's candidates with a full motion from the arm's configuration (``result.motion``),
+    or None. ``stack``: objects the placement rests on (the descent may touch them)."""
+    start = world.arm_q()
     for k, candidate in enumerate(plan.candidates()[: max(cfg.pipeline.motion_retries, 1)]):
         result.record = replace(result.record, plans_tried=k + 1)
-        motion = plan_pick_place(candidate, scene, obs, home, cfg, seed + k)
+        motion = plan_pick_place(candidate, scene, obs, start, cfg, seed + k, stack)
         if isinstance(motion, PickPlaceMotion):
             result.motion = motion
             return candidate
@@ -143,9 +235,9 @@ def _motion(
 
 def _execute(
     world: World, scene: SceneSpec, obs: Observation, plan: PickPlacePlan, cfg: Config, out_dir: Path | None,
-    result: Trial, times: dict[str, float],
+    result: Trial, times: dict[str, float], around: Surroundings | None = None,
 ) -> None:  # fmt: skip
-    """Run the motion in physics and judge it."""
+    """Run the motion in physics and judge it (on a stack: resting on the support, in the planned orientation)."""
     assert result.motion is not None
     before = world.object_poses()
     with timed(times, "exec"):
@@ -155,13 +247,19 @@ def _execute(
             result.record = replace(result.record, status="exec_failed", failure_stage="execute",
                                     failure_reason=f"{type(exc).__name__}: {exc}")  # fmt: skip
             return
-    outcome = judge(world, scene, obs.pick, before, result.execution, cfg, achieved_likelihood(scene, obs, before))
+    task = placement_task(scene, [float(d) for d in obs.object_frame.dims], around)
+    support = around.support.name if around is not None and around.support is not None else ""
+    upright = planned_body_pose(plan, before[obs.pick]) if task.kind == "stack" else None
+    g = achieved_likelihood(task, obs, before)
+    outcome = judge(world, scene, obs.pick, before, result.execution, cfg, g, support=support or None, upright=upright)
     result.outcome = outcome
     _picture(world, cfg, out_dir, "final.png", result, times)
     result.record = replace(
         result.record,
         grasp_success=outcome.grasp_success,
         place_success=outcome.place_success,
+        steps_grasped=int(outcome.grasp_success),
+        steps_placed=int(outcome.place_success),
         placement_likelihood=outcome.placement_likelihood,
         failure_stage=outcome.failure_stage,
         failure_reason=outcome.failure_reason,
@@ -170,10 +268,18 @@ def _execute(
     )
 
 
-def achieved_likelihood(scene: SceneSpec, obs: Observation, before: dict[str, Pose]) -> Callable[[np.ndarray], float]:
-    """``G(pose)`` of an achieved object pose (the true body pose, 4×4): the sensed object frame is carried by the
-    body's motion since sensing, so the achieved pose is measured in the planner's own frame convention."""
-    task = from_scene(scene, [float(d) for d in obs.object_frame.dims])
+def planned_body_pose(plan: PickPlacePlan, body_before: Pose) -> Pose:
+    """The pick body's pose the plan puts it in: carried rigidly with the sensed frame to ``object_place``."""
+    assert plan.object_place is not None and plan.object_pick is not None
+    return Pose.from_matrix(plan.object_place @ np.linalg.inv(plan.object_pick) @ body_before.matrix())
+
+
+def achieved_likelihood(
+    task: PlacementTask, obs: Observation, before: dict[str, Pose]
+) -> Callable[[np.ndarray], float]:
+    """``G(pose)`` of ``task`` at an achieved object pose (the true body pose, 4×4): the sensed object frame is
+    carried by the body's motion since sensing, so the achieved pose is measured in the planner's own frame
+    convention."""
     body_before = before[obs.pick].matrix()
     sensed = obs.object_frame.matrix()
     offset = np.linalg.inv(body_before) @ sensed
@@ -226,7 +332,9 @@ def _picture(
 
 
 def outcome_json(result: Trial) -> dict[str, Any]:
-    """The trial as JSON: the record's fields, the outcome, motion-planning tries, per-stage times."""
+    """The trial as JSON: the record's fields, the outcome, motion-planning tries, per-stage times; a sequence's
+    trial also its ``steps`` (each the same, with ``step``, ``object`` and the model's ``sdf_check``; the
+    record's step count is then ``n_steps``)."""
     rec = result.record.to_row()
     out: dict[str, Any] = {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in rec.items()}
     if result.outcome is not None:
@@ -238,7 +346,15 @@ def outcome_json(result: Trial) -> dict[str, Any]:
     out["motion_failures"] = [
         {"stage": f.stage, "reason": f.reason, "detail": f.detail} for f in result.motion_failures
     ]
+    if result.steps:  # the record's step count is ``n_steps`` here: ``steps`` lists them
+        out["n_steps"] = out.pop("steps")
+        out["steps"] = [_step_json(k, s) for k, s in enumerate(result.steps)]
     return out
+
+
+def _step_json(k: int, step: Trial) -> dict[str, Any]:
+    check = None if step.check is None else step.check.to_json()
+    return {"step": k, "object": step.pick} | outcome_json(step) | {"sdf_check": check}
 
 
 def write_outcome(result: Trial, out_dir: Path) -> Path:
@@ -251,32 +367,54 @@ def write_outcome(result: Trial, out_dir: Path) -> Path:
 
 
 def print_outcome(result: Trial, console: Any) -> None:
-    """The trial's outcome: status, grasp and place success, likelihood, failure, motion tries, times per stage."""
+    """The trial's outcome: status, grasp and place success, likelihood, failure, motion tries, times per stage;
+    for a sequence first a table of its steps."""
     from rich.table import Table
 
     rec = result.record
-
-    def yes(flag: bool) -> str:
-        return "[green]yes[/]" if flag else "[red]no[/]"
-
+    if result.steps:
+        print_steps(result, console)
     table = Table("", "value", title=f"outcome {rec.scene} ({rec.method})", show_header=False)
     colour = "green" if rec.status == "ok" and rec.place_success else "red"
     table.add_row("status", f"[{colour}]{rec.status}[/]")
-    table.add_row("grasp success", yes(rec.grasp_success))
-    table.add_row("place success", yes(rec.place_success))
+    if result.steps:
+        table.add_row("steps grasped / placed", f"{rec.steps_grasped} / {rec.steps_placed} of {rec.steps}")
+    table.add_row("grasp success", _yes(rec.grasp_success))
+    table.add_row("place success", _yes(rec.place_success))
     table.add_row("placement likelihood (achieved / planned)", f"{rec.placement_likelihood:.3f} / "
                   f"{rec.planned_likelihood:.3f}")  # fmt: skip
     if not math.isnan(rec.target_distance_m):
         table.add_row("distance to target", f"{rec.target_distance_m:.3f} m")
     if rec.failure_reason:
-        table.add_row("failure", f"{rec.failure_stage}: {rec.failure_reason}")
+        where = f"step {rec.failed_step + 1}, " if result.steps else ""
+        table.add_row("failure", f"{where}{rec.failure_stage}: {rec.failure_reason}")
     if result.outcome is not None and result.outcome.knocked_over:
         table.add_row("knocked over", ", ".join(result.outcome.knocked_over))
-    tries = ", ".join(f"{f.stage}: {f.reason}" for f in result.motion_failures)
-    table.add_row("plans tried for motion", f"{rec.plans_tried}" + (f" ({tries})" if tries else ""))
-    if result.motion is not None:
+    if not result.steps:
+        tries = ", ".join(f"{f.stage}: {f.reason}" for f in result.motion_failures)
+        table.add_row("plans tried for motion", f"{rec.plans_tried}" + (f" ({tries})" if tries else ""))
+    if result.motion is not None and not result.steps:
         table.add_row("motion (s)", ", ".join(f"{k} {v:.2f}" for k, v in result.motion.times.items()))
     stages = {"plan": rec.plan_time_s, "motion": rec.motion_time_s, "execute": rec.exec_time_s,
               "total": rec.total_time_s}  # fmt: skip
     table.add_row("times (s)", ", ".join(f"{k} {v:.2f}" for k, v in stages.items() if not math.isnan(v)))
     console.print(table)
+
+
+def print_steps(result: Trial, console: Any) -> None:
+    """One row per step of a sequence: object, grasp, place, G, failure, plans tried, times, model check."""
+    from rich.table import Table
+
+    table = Table("step", "object", "grasp", "place", "G", "failure", "plans", "plan s", "exec s",
+                  "SDF check p95 / max (mm)", title=f"steps of {result.record.scene}")  # fmt: skip
+    for k, s in enumerate(result.steps):
+        r, c = s.record, s.check
+        check = "-" if c is None else f"{c.p95_m * 1e3:.1f} / {c.max_m * 1e3:.1f}"
+        table.add_row(str(k + 1), s.pick, _yes(r.grasp_success), _yes(r.place_success),
+                      f"{r.placement_likelihood:.3f}", f"{r.failure_stage}: {r.failure_reason}" if r.failure_reason
+                      else "", str(r.plans_tried), f"{r.plan_time_s:.1f}", f"{r.exec_time_s:.1f}", check)  # fmt: skip
+    console.print(table)
+
+
+def _yes(flag: bool) -> str:
+    return "[green]yes[/]" if flag else "[red]no[/]"

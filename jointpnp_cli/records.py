@@ -7,6 +7,11 @@ simulation could not run the motion), ``timeout`` and ``error`` (set by the runn
 ``sense``, ``plan``, ``motion``, ``close``, ``lift``, ``transfer``, ``descend``, ``place``, ``execute`` or
 ``runner`` (timeouts, dead workers) and ``failure_reason`` a short code (``no_motion_to_pregrasp``,
 ``dropped_in_transfer``, ``fell_over``, …), both empty on success.
+
+A sequence task (``task.sequence``: several objects placed one after another on the same world) is one trial:
+``grasp_success``/``place_success`` hold for the whole sequence (every step grasped / placed), ``steps``,
+``steps_grasped`` and ``steps_placed`` count per step, ``failed_step`` names the step whose failure stopped it,
+and the likelihoods are the mean over the steps (0 for a failed one).
 """
 
 from __future__ import annotations
@@ -48,6 +53,10 @@ class TrialRecord:
     n_clutter: int = 0
     knocked_over: int = 0  # other objects knocked over during the trial
     plans_tried: int = 0  # feasible plans handed to motion planning
+    steps: int = 1  # objects the scene's task places in order (task.sequence; 1 for a single pick and place)
+    steps_grasped: int = 0  # steps whose grasp succeeded (a sequence stops at the first failed step)
+    steps_placed: int = 0  # steps whose placement succeeded; place_success = all ``steps`` placed
+    failed_step: int = -1  # index of the step that failed (-1: none failed)
 
     def __post_init__(self) -> None:
         if self.status not in STATUSES:

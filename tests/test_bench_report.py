@@ -1,5 +1,6 @@
-"""The report from a hand-written ``trials.csv`` (tests/data/trials_fixture.csv): its numbers were counted by
-hand from that file (see the comments), and every figure is written, with or without images and a manifest."""
+"""The report from hand-written ``trials.csv`` files (tests/data/trials_fixture.csv, and
+tests/data/trials_sequence_fixture.csv for sequence tasks): their numbers were counted by hand from those files (see
+the comments), and every figure is written, with or without images and a manifest."""
 
 from __future__ import annotations
 
@@ -15,10 +16,13 @@ from matplotlib.image import imsave
 from rich.console import Console
 
 from jointpnp_cli.bench.command import report
-from jointpnp_cli.bench.report import write_report
+from jointpnp_cli.bench.report import summarize, write_report
+from jointpnp_cli.bench.stats import wilson_interval
+from jointpnp_cli.bench.trials_csv import read_trials
 from jointpnp_cli.errors import InputError
 
 FIXTURE = Path(__file__).parent / "data" / "trials_fixture.csv"
+SEQUENCE_FIXTURE = Path(__file__).parent / "data" / "trials_sequence_fixture.csv"
 QUIET = Console(quiet=True)
 PLOTS = ("success.png", "likelihood.png", "runtime.png", "executions.png")
 
@@ -38,6 +42,25 @@ PAIRED = {
     ("unreachable_target", "sampling", "grasp_success"): (10, 6, 0, 3, 0.03125),
     ("clutter_pack", "sequential", "place_success"): (4, 1, 0, 1, 1.0),
     ("clutter_pack", "sequential", "grasp_success"): (4, 1, 0, 2, 1.0),
+}
+
+# sequence fixture: suite, method → trials, steps, steps grasped, steps placed, Wilson 95% of placed/steps (the
+# roots of (1 + z²/K)p² − (2k/K + z²/K)p + (k/K)² = 0). The sampling stack_002 row is a runner timeout that records
+# one step; its scene has five, so stack sampling counts 15 steps.
+STEPS = {
+    ("unreachable_target", "joint"): (2, 2, 2, 1, (0.0945, 0.9055)),
+    ("unreachable_target", "sequential"): (2, 2, 1, 1, (0.0945, 0.9055)),
+    ("inline", "joint"): (3, 12, 4 + 4 + 3, 4 + 4 + 2, (0.5520, 0.9530)),
+    ("inline", "sequential"): (3, 12, 0 + 2 + 4, 0 + 1 + 4, (0.1933, 0.6805)),
+    ("stack", "joint"): (3, 15, 5 + 5 + 4, 5 + 4 + 3, (0.5481, 0.9295)),
+    ("stack", "sampling"): (3, 15, 4 + 0 + 0, 3 + 0 + 0, (0.0705, 0.4519)),
+}
+# suite, method → sequences placed completely, sequences with ≥ k steps placed for k = 1 … steps
+REACHED = {
+    ("inline", "joint"): (2, [3, 3, 2, 2]),
+    ("inline", "sequential"): (1, [2, 1, 1, 1]),
+    ("stack", "joint"): (1, [3, 3, 3, 2, 1]),
+    ("stack", "sampling"): (0, [1, 1, 1, 0, 0]),
 }
 
 
@@ -123,3 +146,122 @@ def test_report_of_an_incomplete_run_says_so(tmp_path: Path) -> None:
 def test_report_without_trials_is_an_input_error(tmp_path: Path) -> None:
     with pytest.raises(InputError, match=r"trials\.csv"):
         report(tmp_path, console=QUIET)
+
+
+@pytest.fixture(scope="module")
+def sequence_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[Path]]:
+    folder = tmp_path_factory.mktemp("sequence_run")
+    shutil.copy(SEQUENCE_FIXTURE, folder / "trials.csv")
+    return folder, write_report(folder)
+
+
+def _sections(md: str) -> dict[str, str]:
+    """``summary.md`` split at its ``## suite`` headings."""
+    return {part.split("\n", 1)[0]: part for part in md.split("\n## ")[1:]}
+
+
+def test_step_columns_match_hand_counts(sequence_run: tuple[Path, list[Path]]) -> None:
+    rows = {(r["suite"], r["method"]): r for r in _rows(sequence_run[0] / "summary.csv")}
+    assert list(rows) == list(STEPS)
+    for key, (n, steps, grasped, placed, ci) in STEPS.items():
+        r = rows[key]
+        assert int(r["n"]) == n and int(r["steps_total"]) == steps, key
+        assert float(r["step_place_rate"]) == pytest.approx(placed / steps, abs=1e-6), key
+        assert float(r["step_grasp_rate"]) == pytest.approx(grasped / steps, abs=1e-6), key
+        assert float(r["mean_steps_placed"]) == pytest.approx(placed / n, rel=1e-5), key  # 6 digits
+        low_high = (float(r["step_place_ci_low"]), float(r["step_place_ci_high"]))
+        assert low_high == pytest.approx(ci, abs=5e-5), key
+        assert wilson_interval(placed, steps) == pytest.approx(ci, abs=5e-5), key
+
+
+def test_whole_sequence_columns_keep_their_meaning(sequence_run: tuple[Path, list[Path]]) -> None:
+    rows = {(r["suite"], r["method"]): r for r in _rows(sequence_run[0] / "summary.csv")}
+    # stack joint: stack_000 placed all; stack_001 grasped all five but dropped the last; stack_002 stopped at 4
+    stack = rows[("stack", "joint")]
+    assert float(stack["grasp_success_rate"]) == pytest.approx(2 / 3, abs=1e-6)
+    assert float(stack["place_success_rate"]) == pytest.approx(1 / 3, abs=1e-6)
+    assert (float(stack["place_ci_low"]), float(stack["place_ci_high"])) == pytest.approx((0.0615, 0.7923), abs=5e-5)
+    # likelihood of failed sequences is 0, not their partial mean: (0.8 + 0.6 + 0) / 3
+    assert float(rows[("inline", "joint")]["likelihood_mean"]) == pytest.approx(1.4 / 3, abs=1e-6)
+    assert rows[("stack", "sampling")]["n_timeout"] == "1"
+
+
+def test_steps_reached_and_stopped_at(sequence_run: tuple[Path, list[Path]]) -> None:
+    summaries = {(s.suite, s.method): s for s in summarize(read_trials(sequence_run[0] / "trials.csv").records)}
+    for key, (completed, reached) in REACHED.items():
+        steps = summaries[key].steps
+        assert steps.completed == completed, key
+        assert [steps.reached(k) for k in range(1, len(reached) + 1)] == reached, key
+    assert summaries[("stack", "sampling")].steps.stopped_at() == {1: 2, 4: 1}
+    assert summaries[("inline", "sequential")].steps.stopped_at() == {1: 1, 2: 1}
+
+
+def test_summary_md_per_step_tables_for_sequence_suites_only(sequence_run: tuple[Path, list[Path]]) -> None:
+    md = (sequence_run[0] / "summary.md").read_text()
+    sections = _sections(md)
+    assert list(sections) == ["unreachable_target", "inline", "stack"]
+    single = sections["unreachable_target"]
+    assert "### Per step" not in single and "Failures by step" not in single and "stopped at" not in single
+    inline, stack = sections["inline"], sections["stack"]
+    per_step = [
+        (inline, "| joint | 2/3 = 66.7% [20.8, 93.9] | 11/12 = 91.7% [64.6, 98.5] | 10/12 = 83.3% [55.2, 95.3] "
+                 "| 3.33 of 4 | stopped at step 3: 1, completed: 2 |"),
+        (inline, "| sequential | 1/3 = 33.3% [6.1, 79.2] | 6/12 = 50.0% [25.4, 74.6] | 5/12 = 41.7% [19.3, 68.0] "
+                 "| 1.67 of 4 | stopped at step 1: 1, step 2: 1, completed: 1 |"),
+        (stack, "| joint | 1/3 = 33.3% [6.1, 79.2] | 14/15 = 93.3% [70.2, 98.8] | 12/15 = 80.0% [54.8, 93.0] "
+                "| 4.00 of 5 | stopped at step 4: 1, step 5: 1, completed: 1 |"),
+        (stack, "| sampling | 0/3 = 0.0% [0.0, 56.1] | 4/15 = 26.7% [10.9, 52.0] | 3/15 = 20.0% [7.0, 45.2] "
+                "| 1.00 of 5 | stopped at step 1: 2, step 4: 1, completed: 0 |"),
+    ]  # fmt: skip
+    for section, line in per_step:
+        assert line in section, line
+    assert "not independent" in inline
+    for line in (
+        "| joint | 3 | exec_failed | place | fell_over | 1 |",
+        "| sequential | 1 | plan_failed | plan | no_feasible_place | 1 |",
+        "| sequential | 2 | exec_failed | transfer | dropped_in_transfer | 1 |",
+    ):
+        assert line in inline, line
+    sampling = [
+        "| sampling | 1 | plan_failed | plan | infeasible | 1 |",
+        "| sampling | 4 | exec_failed | place | fell_over | 1 |",
+        "| sampling | — | timeout | runner | exceeded_900s | 1 |",
+    ]
+    assert [stack.index(line) for line in sampling] == sorted(stack.index(line) for line in sampling)
+    assert "| joint | 4 | exec_failed | place | fell_over | 1 |" in stack
+    assert "| joint | 5 | exec_failed | place | fell_over | 1 |" in stack
+    assert "plots/steps.png" in md
+
+
+def test_paired_tests_count_whole_sequences(sequence_run: tuple[Path, list[Path]]) -> None:
+    rows = {(r["suite"], r["baseline"], r["outcome"]): r for r in _rows(sequence_run[0] / "paired.csv")}
+    # inline place: joint placed 000, 001; sequential 002. stack grasp: joint 000, 001; sampling none → p = 2/4
+    expected = {
+        ("inline", "sequential", "place_success"): (3, 2, 1, 0, 1.0),
+        ("stack", "sampling", "place_success"): (3, 1, 0, 0, 1.0),
+        ("stack", "sampling", "grasp_success"): (3, 2, 0, 0, 0.5),
+    }
+    for key, (pairs, b, c, both, p) in expected.items():
+        r = rows[key]
+        assert tuple(int(r[k]) for k in ("n_pairs", "method_only", "baseline_only", "both")) == (pairs, b, c, both)
+        assert float(r["p_value"]) == pytest.approx(p)
+
+
+def test_steps_plot_only_with_sequence_suites(sequence_run: tuple[Path, list[Path]], run_dir: Path) -> None:
+    folder, paths = sequence_run
+    assert {p.name for p in paths} == {"summary.csv", "paired.csv", "summary.md", *PLOTS, "steps.png"}
+    data = (folder / "plots" / "steps.png").read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
+    assert not (run_dir / "plots" / "steps.png").exists()
+    md = (run_dir / "summary.md").read_text()
+    assert "### Per step" not in md and "steps.png" not in md
+
+
+def test_step_columns_of_single_step_suites_equal_trial_rates(run_dir: Path) -> None:
+    """trials_fixture.csv predates the step columns: every trial is one step, placed when the trial placed."""
+    for r in _rows(run_dir / "summary.csv"):
+        assert r["steps_total"] == r["n"]
+        for step, trial in (("step_place_rate", "place_success_rate"), ("step_grasp_rate", "grasp_success_rate"),
+                            ("step_place_ci_low", "place_ci_low"), ("step_place_ci_high", "place_ci_high"),
+                            ("mean_steps_placed", "place_success_rate")):  # fmt: skip
+            assert float(r[step]) == pytest.approx(float(r[trial]), abs=1e-9), (r["suite"], r["method"], step)

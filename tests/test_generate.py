@@ -157,7 +157,7 @@ def test_check_scene_physics_reports_an_overlap(cfg: Config) -> None:
 
 
 def test_every_suite_and_the_quickstart_are_committed() -> None:
-    for suite, n in (("unreachable_target", 30), ("clutter_pack", 16), ("inline", 1), ("stack", 1)):
+    for suite, n in (("unreachable_target", 30), ("clutter_pack", 16), ("inline", 5), ("stack", 5)):
         assert len(list((SCENES / suite).glob("*.yaml"))) == n
     assert (SCENES / "examples" / "quickstart.yaml").is_file()
 

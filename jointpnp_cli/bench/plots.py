@@ -6,7 +6,9 @@
   fig:pack_cost), 0 for failed placements;
 * ``runtime.png``: box plots of planning time per method, the paper's mean ± sd beside them;
 * ``executions.png``: contact sheet of ``trials/<scene>__<method>__<repeat>/final.png``, executions × methods,
-  framed green (placed) or red (fig:execs); a missing image is a grey cell.
+  framed green (placed) or red (fig:execs); a missing image is a grey cell;
+* ``steps.png`` (only when a suite has sequence tasks): per sequence suite, the fraction of each method's
+  sequences that placed at least k steps, k = 1 … the sequence length.
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
 from jointpnp_cli.bench.paper import PAPER
-from jointpnp_cli.bench.report import MethodSummary, by_suite_method, ordered
+from jointpnp_cli.bench.report import MethodSummary, by_suite_method, ordered, sequence_suites
 from jointpnp_cli.records import TrialRecord
 
 COLOURS = {"joint": "#1f77b4", "sequential": "#ff7f0e", "sampling": "#2ca02c"}
@@ -59,7 +61,7 @@ def success_plot(summaries: Sequence[MethodSummary], path: Path) -> Path:
                     [r - lo for r, (lo, _) in zip(rates, cis, strict=True)],
                     [hi - r for r, (_, hi) in zip(rates, cis, strict=True)],
                 ]
-            )
+            ).clip(min=0.0)  # Wilson bounds at 0/n and n/n can miss the rate by rounding (5.6e-17 at 0/3)
             pos = x - 0.4 + width * (i + 0.5)
             ax.bar(pos, rates, width, yerr=err, capsize=3, color=colour(s.method), label=f"{s.method} (n={s.n})")
             paper = PAPER.get(suite)
@@ -71,6 +73,26 @@ def success_plot(summaries: Sequence[MethodSummary], path: Path) -> Path:
         ax.set_title(suite)
         ax.legend(fontsize=7, loc="lower left")
     axes[0].set_ylabel("success rate (Wilson 95%)")
+    return _save(fig, path)
+
+
+def steps_plot(summaries: Sequence[MethodSummary], path: Path) -> Path:
+    """Per sequence suite, the fraction of each method's sequences with at least k steps placed."""
+    suites = sequence_suites(summaries)
+    fig, axes = _panels(len(suites))
+    for ax, suite in zip(axes, suites, strict=False):
+        mine = [s for s in summaries if s.suite == suite]
+        longest = max(s.steps.longest for s in mine)
+        ks = list(range(1, longest + 1))
+        for s in mine:
+            reached = [s.steps.reached(k) / s.n for k in ks]
+            ax.plot(ks, reached, "o-", color=colour(s.method), label=f"{s.method} (n={s.n})")
+        ax.set_xticks(ks)
+        ax.set_ylim(-0.03, 1.03)
+        ax.set_title(f"{suite}: sequences with ≥ k steps placed")
+        ax.set_xlabel("k (steps placed)")
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel("fraction of sequences")
     return _save(fig, path)
 
 
@@ -169,9 +191,12 @@ def executions_sheet(records: Sequence[TrialRecord], run_dir: Path, path: Path, 
 
 def write_plots(run_dir: Path, records: Sequence[TrialRecord], summaries: Sequence[MethodSummary]) -> list[Path]:
     plots = Path(run_dir) / "plots"
-    return [
+    paths = [
         success_plot(summaries, plots / "success.png"),
         likelihood_plot(records, plots / "likelihood.png"),
         runtime_plot(records, plots / "runtime.png"),
         executions_sheet(records, Path(run_dir), plots / "executions.png"),
     ]
+    if sequence_suites(summaries):
+        paths.append(steps_plot(summaries, plots / "steps.png"))
+    return paths

@@ -1,9 +1,13 @@
 """The benchmark report, from a run folder's files only (``trials.csv``, ``manifest.json``, ``trials/*/final.png``).
 
-Writes ``summary.csv`` (DESIGN §7 columns, then counts of timeout/error rows and total-time statistics),
-``paired.csv`` (exact McNemar tests), ``summary.md`` (every table, with the paper's numbers beside ours) and the
-figures in ``plots/``. Every row counts: a ``timeout`` or ``error`` trial is a failed trial of its method (the
-report lists how many there were). Times ignore trials whose stage did not run (NaN).
+Writes ``summary.csv`` (DESIGN §7 columns, then counts of timeout/error rows, total-time statistics and the
+per-step columns), ``paired.csv`` (exact McNemar tests), ``summary.md`` (every table, with the paper's numbers
+beside ours) and the figures in ``plots/``. Every row counts: a ``timeout`` or ``error`` trial is a failed trial of
+its method (the report lists how many there were). Times ignore trials whose stage did not run (NaN).
+
+A sequence task (several objects placed in order, :mod:`jointpnp_cli.records`) is one trial: the success rates and
+the paired tests count whole sequences, and the per-step columns (:class:`StepSummary`) count its steps. For an
+ordinary suite (one step per trial) the per-step rates equal the per-trial ones.
 """
 
 from __future__ import annotations
@@ -11,6 +15,7 @@ from __future__ import annotations
 import csv
 import math
 from collections import Counter
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -41,6 +46,12 @@ SUMMARY_COLUMNS = (
     "total_time_mean_s",
     "total_time_sd_s",
     "total_time_median_s",
+    "steps_total",
+    "step_place_rate",
+    "step_place_ci_low",
+    "step_place_ci_high",
+    "step_grasp_rate",
+    "mean_steps_placed",
 )
 PAIRED_COLUMNS = (
     "suite",
@@ -60,6 +71,51 @@ def ordered(names: set[str] | list[str], first: tuple[str, ...] = METHOD_ORDER) 
     return [n for n in first if n in names] + sorted(set(names) - set(first))
 
 
+def _ratio(k: int, n: int) -> float:
+    return k / n if n else math.nan
+
+
+@dataclass(frozen=True)
+class StepSummary:
+    """The steps of one suite × method's trials; an ordinary trial is a sequence of one step.
+
+    ``outcomes`` holds (steps placed, steps) per trial, ``grasped`` the steps grasped in all. The steps of one
+    sequence are not independent trials (they share one world, and a sequence stops at its first failed step), so
+    the Wilson interval over steps is narrower than the evidence: it describes, it does not test.
+    """
+
+    outcomes: tuple[tuple[int, int], ...]
+    grasped: int
+
+    @property
+    def total(self) -> int:
+        return sum(steps for _, steps in self.outcomes)
+
+    @property
+    def placed(self) -> int:
+        return sum(placed for placed, _ in self.outcomes)
+
+    @property
+    def longest(self) -> int:
+        return max((steps for _, steps in self.outcomes), default=0)
+
+    @property
+    def place_ci(self) -> tuple[float, float]:
+        return wilson_interval(self.placed, self.total)
+
+    @property
+    def completed(self) -> int:
+        return sum(placed == steps for placed, steps in self.outcomes)
+
+    def stopped_at(self) -> dict[int, int]:
+        """Step (numbered from 1) → how many sequences stopped there, having placed only the steps before it."""
+        return dict(sorted(Counter(p + 1 for p, steps in self.outcomes if p < steps).items()))
+
+    def reached(self, k: int) -> int:
+        """How many sequences placed at least ``k`` steps."""
+        return sum(placed >= k for placed, _ in self.outcomes)
+
+
 @dataclass(frozen=True)
 class MethodSummary:
     """One suite × method line of the report."""
@@ -74,6 +130,7 @@ class MethodSummary:
     total: Spread
     n_timeout: int
     n_error: int
+    steps: StepSummary
 
     @property
     def grasp_ci(self) -> tuple[float, float]:
@@ -85,15 +142,15 @@ class MethodSummary:
 
     def row(self) -> dict[str, Any]:
         """The ``summary.csv`` row."""
-        rate = (lambda k: k / self.n) if self.n else (lambda k: math.nan)
+        steps = self.steps
         return {
             "suite": self.suite,
             "method": self.method,
             "n": self.n,
-            "grasp_success_rate": rate(self.grasps),
+            "grasp_success_rate": _ratio(self.grasps, self.n),
             "grasp_ci_low": self.grasp_ci[0],
             "grasp_ci_high": self.grasp_ci[1],
-            "place_success_rate": rate(self.places),
+            "place_success_rate": _ratio(self.places, self.n),
             "place_ci_low": self.place_ci[0],
             "place_ci_high": self.place_ci[1],
             "likelihood_mean": self.likelihood_mean,
@@ -105,6 +162,12 @@ class MethodSummary:
             "total_time_mean_s": self.total.mean,
             "total_time_sd_s": self.total.sd,
             "total_time_median_s": self.total.median,
+            "steps_total": steps.total,
+            "step_place_rate": _ratio(steps.placed, steps.total),
+            "step_place_ci_low": steps.place_ci[0],
+            "step_place_ci_high": steps.place_ci[1],
+            "step_grasp_rate": _ratio(steps.grasped, steps.total),
+            "mean_steps_placed": _ratio(steps.placed, self.n),
         }
 
 
@@ -116,7 +179,39 @@ def by_suite_method(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> dic
     return {s: {m: ms[m] for m in ordered(list(ms))} for s, ms in groups.items()}
 
 
-def summarize_method(suite: str, method: str, rows: list[TrialRecord]) -> MethodSummary:
+def scene_steps(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> dict[tuple[str, str], int]:
+    """(suite, scene) → its number of steps: the most any of its rows records (the runner writes its ``timeout``
+    and ``error`` rows without loading the scene, so they record one step)."""
+    out: dict[tuple[str, str], int] = {}
+    for r in records:
+        out[r.suite, r.scene] = max(out.get((r.suite, r.scene), 1), r.steps)
+    return out
+
+
+def step_counts(r: TrialRecord, steps: int) -> tuple[int, int]:
+    """(steps grasped, steps placed) of a trial of ``steps`` steps: all of them where the whole trial succeeded
+    (a ``trials.csv`` written before the step columns existed holds 0 there)."""
+    grasped = steps if r.grasp_success else min(r.steps_grasped, steps)
+    placed = steps if r.place_success else min(r.steps_placed, steps)
+    return grasped, placed
+
+
+def summarize_steps(rows: list[TrialRecord], lengths: dict[tuple[str, str], int]) -> StepSummary:
+    """The steps of ``rows``, each trial as long as ``lengths`` (:func:`scene_steps`) says its scene is."""
+    outcomes: list[tuple[int, int]] = []
+    grasped = 0
+    for r in rows:
+        steps = lengths.get((r.suite, r.scene), r.steps)
+        g, placed = step_counts(r, steps)
+        outcomes.append((placed, steps))
+        grasped += g
+    return StepSummary(tuple(outcomes), grasped)
+
+
+def summarize_method(
+    suite: str, method: str, rows: list[TrialRecord], lengths: dict[tuple[str, str], int]
+) -> MethodSummary:
+    """``lengths``: every scene's number of steps (:func:`scene_steps` of the whole run)."""
     likelihood = [r.placement_likelihood if r.place_success else 0.0 for r in rows]
     return MethodSummary(
         suite=suite,
@@ -129,11 +224,19 @@ def summarize_method(suite: str, method: str, rows: list[TrialRecord]) -> Method
         total=spread(r.total_time_s for r in rows),
         n_timeout=sum(r.status == "timeout" for r in rows),
         n_error=sum(r.status == "error" for r in rows),
+        steps=summarize_steps(rows, lengths),
     )
 
 
 def summarize(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> list[MethodSummary]:
-    return [summarize_method(s, m, rows) for s, ms in by_suite_method(records).items() for m, rows in ms.items()]
+    lengths = scene_steps(records)
+    groups = by_suite_method(records)
+    return [summarize_method(s, m, rows, lengths) for s, ms in groups.items() for m, rows in ms.items()]
+
+
+def sequence_suites(summaries: Iterable[MethodSummary]) -> list[str]:
+    """The suites (in order) with a trial of more than one step."""
+    return list(dict.fromkeys(s.suite for s in summaries if s.steps.longest > 1))
 
 
 @dataclass(frozen=True)
@@ -164,13 +267,21 @@ def paired_rows(records: tuple[TrialRecord, ...] | list[TrialRecord], reference:
     return out
 
 
+def _why(r: TrialRecord) -> tuple[str, str, str]:
+    return r.status, r.failure_stage or "-", r.failure_reason or "-"
+
+
 def failure_counts(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> Counter[tuple[str, str, str, str, str]]:
     """(suite, method, status, failure_stage, failure_reason) → count, over the trials that did not place."""
-    return Counter(
-        (r.suite, r.method, r.status, r.failure_stage or "-", r.failure_reason or "-")
-        for r in records
-        if not r.place_success
-    )
+    return Counter((r.suite, r.method, *_why(r)) for r in records if not r.place_success)
+
+
+def step_failure_counts(
+    records: tuple[TrialRecord, ...] | list[TrialRecord],
+) -> Counter[tuple[str, str, int, str, str, str]]:
+    """(suite, method, failed step numbered from 1 (``failed_step + 1``; 0: none recorded), status, failure_stage,
+    failure_reason) → count, over the trials that did not place every step."""
+    return Counter((r.suite, r.method, r.failed_step + 1, *_why(r)) for r in records if not r.place_success)
 
 
 def _cell(value: Any) -> str:
@@ -216,7 +327,8 @@ def write_report(run_dir: Path) -> list[Path]:
         write_csv(run_dir / "summary.csv", SUMMARY_COLUMNS, [s.row() for s in summaries]),
         write_csv(run_dir / "paired.csv", PAIRED_COLUMNS, [_paired_dict(p) for p in paired]),
     ]
-    md = summary_markdown(run_dir, table, manifest, summaries, paired, failure_counts(table.records))
+    failures = failure_counts(table.records), step_failure_counts(table.records)
+    md = summary_markdown(run_dir, table, manifest, summaries, paired, *failures)
     (run_dir / "summary.md").write_text(md, encoding="utf-8")
     paths.append(run_dir / "summary.md")
     return paths + write_plots(run_dir, table.records, summaries)

@@ -1,4 +1,5 @@
-"""``summary.md``: the report's tables in Markdown, ours beside the paper's (:mod:`jointpnp_cli.bench.paper`)."""
+"""``summary.md``: the report's tables in Markdown, ours beside the paper's (:mod:`jointpnp_cli.bench.paper`), and
+for a suite of sequence tasks its steps: how far each method's sequences got and why they stopped."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from jointpnp_cli.bench.paper import PAPER, PaperMethod, PaperSuite
-from jointpnp_cli.bench.report import MethodSummary, PairedRow, ordered
+from jointpnp_cli.bench.report import MethodSummary, PairedRow, StepSummary, ordered, sequence_suites
 from jointpnp_cli.bench.stats import Spread, wilson_interval
 from jointpnp_cli.bench.trials_csv import TrialTable
 
@@ -114,6 +115,48 @@ def _times(summaries: list[MethodSummary], paper: PaperSuite | None) -> list[str
     return ["### Run time (s)", "", *table(header, rows), ""]
 
 
+def stopped(steps: StepSummary) -> str:
+    """``stopped at step 1: 2, step 3: 1, completed: 5``."""
+    at = ", ".join(f"step {k}: {n}" for k, n in steps.stopped_at().items())
+    done = f"completed: {steps.completed}"
+    return f"stopped at {at}, {done}" if at else done
+
+
+STEP_NOTE = (
+    "Steps: k/K over all steps of all sequences, [Wilson 95%]; a sequence stops at its first failed step and its "
+    "steps share one world, so they are not independent trials and the step interval is only descriptive. "
+    "Sequence success and the paired tests count whole sequences."
+)
+
+
+def _per_step(summaries: list[MethodSummary]) -> list[str]:
+    rows = [
+        [
+            s.method,
+            rate(s.places, s.n),
+            rate(s.steps.grasped, s.steps.total),
+            rate(s.steps.placed, s.steps.total),
+            f"{s.steps.placed / s.n:.2f} of {s.steps.longest}" if s.n else NO,
+            stopped(s.steps),
+        ]
+        for s in summaries
+    ]
+    header = ["method", "whole sequences placed", "steps grasped", "steps placed", "mean steps placed", "stopped"]
+    return ["### Per step", "", *table(header, rows), "", STEP_NOTE, ""]
+
+
+def _step_failures(suite: str, failures: Counter[tuple[str, str, int, str, str, str]]) -> list[str]:
+    mine = {k[1:]: n for k, n in failures.items() if k[0] == suite}
+    rank = {m: i for i, m in enumerate(ordered([k[0] for k in mine]))}
+    keys = sorted(mine, key=lambda k: (rank[k[0]], k[1] == 0, k[1], -mine[k], k[2:]))  # unrecorded step last
+    rows = [[k[0], str(k[1]) if k[1] else NO, *k[2:], str(mine[k])] for k in keys]
+    if not rows:
+        return []
+    header = ["method", "failed step", "status", "stage", "reason", "count"]
+    note = f"Steps numbered from 1 (`failed_step` + 1); {NO}: the row names no step (a runner timeout or error)."
+    return ["### Failures by step (sequences not placed completely)", "", *table(header, rows), "", note, ""]
+
+
 def _paired(paired: list[PairedRow]) -> list[str]:
     if not paired:
         return []
@@ -152,15 +195,25 @@ def summary_markdown(
     summaries: list[MethodSummary],
     paired: list[PairedRow],
     failures: Counter[tuple[str, str, str, str, str]],
+    step_failures: Counter[tuple[str, str, int, str, str, str]],
 ) -> str:
+    """The whole ``summary.md``; ``step_failures`` (:func:`~jointpnp_cli.bench.report.step_failure_counts`) feeds
+    the per-step failures of the sequence suites."""
     lines = _header(run_dir, records, manifest)
+    sequences = sequence_suites(summaries)
     for suite in dict.fromkeys(s.suite for s in summaries):
         mine = [s for s in summaries if s.suite == suite]
         paper = PAPER.get(suite)
         lines += [f"## {suite}", ""]
-        lines += _success(mine, paper) + _times(mine, paper)
+        lines += _success(mine, paper)
+        if suite in sequences:
+            lines += _per_step(mine) + _step_failures(suite, step_failures)
+        lines += _times(mine, paper)
         lines += _paired([p for p in paired if p.suite == suite]) + _failures(suite, failures)
         if paper:
             lines += [f"Paper: {paper.n} executions per method; {paper.source}. {paper.remarks}", ""]
-    lines += ["Figures: plots/success.png, plots/likelihood.png, plots/runtime.png, plots/executions.png", ""]
+    figures = ["success", "likelihood", "runtime", "executions"]
+    if sequences:
+        figures.append("steps")
+    lines += ["Figures: " + ", ".join(f"plots/{name}.png" for name in figures), ""]
     return "\n".join(lines)

@@ -86,6 +86,7 @@ def failure_record(task: TrialTask, status: str, reason: str, elapsed_s: float =
         failure_reason=reason,
         total_time_s=elapsed_s,
         n_clutter=n_clutter(task.scene),
+        steps=len(task.scene.pick_objects),
     )
 
 

@@ -35,6 +35,7 @@ from jointpnp_cli.planning.init import (
     reachable_places,
     region_occupancy,
     sample_grasps,
+    stack_candidates,
 )
 from jointpnp_cli.planning.problem import N_ARM, GraspScorer, PickPlaceProblem, PlanScene, Stage
 from jointpnp_cli.planning.solver import SolveResult, SolveStatus, solve, solve_ranked
@@ -149,13 +150,15 @@ def _grasps(ctx: PlanContext, wanted: int) -> GraspSamples:
 
 
 def _places(ctx: PlanContext, grasps: GraspSamples, limit: int, per_grasp: int) -> list[PlaceInit]:
-    """Ranked IK-reachable placements of every grasp (the place prior for that grasp)."""
-    occ = region_occupancy(ctx.scene, ctx.cfg.planning)
-    cands = [
-        place_candidates(occ, ctx.scene, ctx.hand, grasps.palm_in_object[g], grasps.preshape[g], ctx.cfg.planning,
-                         limit)
-        for g in range(len(grasps))
-    ]  # fmt: skip
+    """Ranked IK-reachable placements of every grasp (the place prior for that grasp; on a stack: the SE(3)
+    candidates on the support's faces and headings)."""
+    pl = ctx.cfg.planning
+    if ctx.scene.task.kind == "stack":
+        cands = [stack_candidates(ctx.scene, ctx.hand, grasps.palm_in_object[g], pl, limit) for g in range(len(grasps))]
+    else:
+        occ = region_occupancy(ctx.scene, pl)
+        cands = [place_candidates(occ, ctx.scene, ctx.hand, grasps.palm_in_object[g], grasps.preshape[g], pl, limit)
+                 for g in range(len(grasps))]  # fmt: skip
     return reachable_places(cands, grasps, ctx.kin, ctx.cfg.planning, ctx.generator, per_grasp)
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 import time
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, replace
 from functools import lru_cache
@@ -21,15 +21,15 @@ import numpy as np
 import torch
 
 from jointpnp_cli.config import Config, torch_device
-from jointpnp_cli.errors import InputError
 from jointpnp_cli.grasp.model import GraspModel, checkpoint_path, load_checkpoint
 from jointpnp_cli.hand_geometry import make_hand_geometry
 from jointpnp_cli.kinematics import ArmKinematics
-from jointpnp_cli.perception import Observation, object_frame, sense, voxel_downsample
-from jointpnp_cli.planning.costs import from_scene
+from jointpnp_cli.perception import Observation, sense, voxel_downsample
+from jointpnp_cli.planning.costs import PlacementTask, from_scene
 from jointpnp_cli.planning.methods import MethodResult, PlanContext, get_method, verdict
 from jointpnp_cli.planning.problem import GraspScorer, PlanScene, grasp_vector, invert
 from jointpnp_cli.scene.spec import SceneSpec
+from jointpnp_cli.scene_model import SceneModel, Surroundings
 from jointpnp_cli.scene_sdf import SceneSDF, TablePlane
 from jointpnp_cli.sdf import SDFGrid, build_object_sdf
 
@@ -53,6 +53,7 @@ class PickPlacePlan:
     status: str
     reason: str
     seed: int
+    pick: str = ""
     q_grasp: np.ndarray | None = None
     q_place: np.ndarray | None = None
     preshape: float | None = None
@@ -121,20 +122,30 @@ def surface_points(grid: SDFGrid, spacing: float, limit: int, rng: np.random.Gen
     return pts
 
 
-def build_plan_scene(scene: SceneSpec, obs: Observation, cfg: Config, rng: np.random.Generator) -> PlanScene:
-    """The problem's scene from the sensed clouds: the pick object's SDF and points, the others' SDF, the task."""
+def build_plan_scene(
+    scene: SceneSpec, obs: Observation, cfg: Config, rng: np.random.Generator, around: Surroundings | None = None
+) -> PlanScene:
+    """The problem's scene from the sensed clouds: the pick object's SDF and points, the others' SDF (``around``:
+    from a :class:`~jointpnp_cli.scene_model.SceneModel` kept over a sequence; default: built from ``obs``), the
+    task. On a stack the placement surface is the support's top: region = its centre ± ``planning.stack_tol``."""
     device = torch_device(cfg)
+    around = around or SceneModel.from_observation(scene, obs, cfg).surroundings(obs.pick)
     tables = tuple(TablePlane.from_spec(t) for t in scene.tables)
     pick_table = scene.table(scene.object(obs.pick).on)
     frame = obs.object_frame
     pick_grid = build_object_sdf(obs.Z_O.points, frame.matrix(), cfg.sdf, table_z=pick_table.top_z).to(device)
     pick_field = SceneSDF((), cfg.sdf.truncation)
     pick_field.add(pick_grid, name=obs.pick)
-    env, clutter = _env_field(scene, obs, cfg)
     region_table = scene.table(scene.task.region)
     region = scene.task.bounds or region_table.bounds()
+    place_top = region_table.top_z
     points = surface_points(pick_grid, cfg.planning.object_spacing, cfg.planning.object_points, rng)
     dims = tuple(float(d) for d in frame.dims)
+    if around.support is not None:
+        sup, tol = around.support, cfg.planning.stack_tol
+        region = (sup.xy[0] - tol, sup.xy[0] + tol, sup.xy[1] - tol, sup.xy[1] + tol)
+        place_top = sup.top
+        tables += () if sup.plane is None else (sup.plane,)
 
     def t(a: np.ndarray) -> torch.Tensor:
         return torch.as_tensor(np.asarray(a, dtype=np.float64), device=device)
@@ -145,46 +156,37 @@ def build_plan_scene(scene: SceneSpec, obs: Observation, cfg: Config, rng: np.ra
         object_points=t(points),
         rest_height=float(frame.pose.position[2]) - pick_table.top_z,
         pick_field=pick_field,
-        env_field=env,
+        env_field=around.env,
         tables=tables,
         region=(float(region[0]), float(region[1]), float(region[2]), float(region[3])),
-        place_top=region_table.top_z,
-        clutter_at_pick=clutter,
-        task=from_scene(scene, dims),
+        place_top=place_top,
+        clutter_at_pick=around.clutter_at_pick,
+        task=placement_task(scene, dims, around),
     )
 
 
-def _env_field(scene: SceneSpec, obs: Observation, cfg: Config) -> tuple[SceneSDF | None, bool]:
-    """SDF of every sensed object but the pick one (no tables), and whether any stands on the pick table."""
-    env = SceneSDF((), cfg.sdf.truncation)
-    pick_table = scene.table(scene.object(obs.pick).on)
-    clutter = False
-    for name, cloud in obs.objects.items():
-        if name == obs.pick or len(cloud) == 0:
-            continue
-        frame = object_frame(cloud, cfg.perception.frame_yaw)
-        xy = frame.pose.position[:2]
-        under = [t.top_z for t in scene.tables if TablePlane.from_spec(t).covers(float(xy[0]), float(xy[1]))]
-        grid = build_object_sdf(cloud.points, frame.matrix(), cfg.sdf, table_z=max(under) if under else None)
-        env.add(grid.to(torch_device(cfg)), name=name)
-        clutter = clutter or TablePlane.from_spec(pick_table).covers(float(xy[0]), float(xy[1]))
-    return (env if len(env) else None), clutter
+def placement_task(scene: SceneSpec, dims: Sequence[float], around: Surroundings | None = None) -> PlacementTask:
+    """The task cost of placing an object of box ``dims`` (m) in ``scene``; on a stack, onto ``around.support``."""
+    task = from_scene(scene, dims)
+    if around is None or around.support is None:
+        return task
+    return replace(task, support_xy=around.support.xy, support_top=around.support.top)
 
 
 # ----------------------------------------------------------------------------- planning
 
 
 def plan_observed(
-    scene: SceneSpec, obs: Observation, method: str, cfg: Config, seed: int, times: dict[str, float] | None = None
-) -> PickPlacePlan:
-    """Plan a sensed scene with ``method``; ``times`` (world, sense, …) are carried into the plan."""
+    scene: SceneSpec, obs: Observation, method: str, cfg: Config, seed: int, times: dict[str, float] | None = None,
+    around: Surroundings | None = None,
+) -> PickPlacePlan:  # fmt: skip
+    """Plan a sensed scene with ``method``; ``times`` (world, sense, …) are carried into the plan; ``around``: the
+    pick object's surroundings from a kept scene model (default: built from ``obs``)."""
     times = dict(times or {})
     run = get_method(method)
-    if scene.task.cost == "stack":
-        raise InputError.single(str(scene.path or scene.name), "task.cost", "target, pack or inline (SE(2))", "stack")
     rng = np.random.default_rng(seed + cfg.planning.seed_offset)
     start = time.perf_counter()
-    pscene = build_plan_scene(scene, obs, cfg, rng)
+    pscene = build_plan_scene(scene, obs, cfg, rng, around)
     times["sdf"] = time.perf_counter() - start
     start = time.perf_counter()
     device = torch_device(cfg)
@@ -198,9 +200,9 @@ def plan_observed(
     result = run(ctx)
     times |= {"init": result.init_time_s, "solve": result.solve_time_s}
     times["plan"] = sum(times[k] for k in ("sdf", "grasp_model", "init", "solve"))
-    plan = to_plan(scene, method, seed, ctx, result, times)
+    plan = to_plan(scene, method, seed, ctx, result, times, obs.pick)
     extra = result.alternatives[: max(cfg.pipeline.motion_retries - 1, 0)] if plan.feasible else ()
-    others = (to_plan(scene, method, seed, ctx, _alternative(ctx, result, x), times) for x in extra)
+    others = (to_plan(scene, method, seed, ctx, _alternative(ctx, result, x), times, obs.pick) for x in extra)
     return replace(plan, alternatives=tuple(p for p in others if p.feasible))
 
 
@@ -211,11 +213,11 @@ def _alternative(ctx: PlanContext, result: MethodResult, x: np.ndarray) -> Metho
 
 
 def to_plan(
-    scene: SceneSpec, method: str, seed: int, ctx: PlanContext, res: MethodResult, times: dict[str, float]
+    scene: SceneSpec, method: str, seed: int, ctx: PlanContext, res: MethodResult, times: dict[str, float], pick: str
 ) -> PickPlacePlan:
     """The :class:`PickPlacePlan` of a method's result (poses by FK; F, G, H at the solution)."""
     base: dict[str, Any] = {"scene": scene.name, "method": method, "status": res.status, "reason": res.reason,
-                            "seed": seed, "iterations": res.iterations, "n_inits": res.n_inits,
+                            "seed": seed, "pick": pick, "iterations": res.iterations, "n_inits": res.n_inits,
                             "stages": res.stages, "times": times,
                             "object_pick": ctx.scene.object_pose.cpu().numpy()}  # fmt: skip
     if res.x is None or res.report is None:
@@ -281,8 +283,9 @@ def render_plan(world: Any, plan: PickPlacePlan, cfg: Config, out_dir: Path) -> 
 
     if plan.q_grasp is None or plan.q_place is None or plan.palm_grasp is None or plan.palm_place is None:
         return []
-    state, body = world.save_state(), world.body_ids[plan_pick(world)]
-    pick_pose = world.object_pose(plan_pick(world)).matrix()
+    pick = plan.pick or world.scene.pick.name
+    state, body = world.save_state(), world.body_ids[pick]
+    pick_pose = world.object_pose(pick).matrix()
     try:
         set_hand(world, float(plan.preshape or 0.0))
         world.set_arm(plan.q_grasp)
@@ -294,10 +297,6 @@ def render_plan(world: Any, plan: PickPlacePlan, cfg: Config, out_dir: Path) -> 
     finally:
         world.restore_state(state)
     return paths
-
-
-def plan_pick(world: Any) -> str:
-    return str(world.scene.pick.name)
 
 
 def set_hand(world: Any, preshape: float) -> None:

@@ -375,24 +375,43 @@ class PickPlaceProblem:
         }
 
     def _placement(self, obj: Tensor) -> Terms:
-        """Region, resting height and (SE(2) tasks) upright of the object at place."""
-        out = {"place_region": self._region(obj), "place_height": self._height(obj)}
-        if self.scene.task.kind != "stack":
-            tilt = 1.0 - obj[:, 2, 2] - (1.0 - math.cos(math.radians(self.cfg.upright_tol_deg)))
-            out["place_upright"] = tilt[:, None]
-        return out
+        """Region, resting height and orientation of the object at place: SE(2) tasks stand it upright (its z
+        within upright_tol of world z); stack (SE(3)) lets it lie on any face — some object axis within
+        upright_tol of world z (``place_flat``) — with its centre over the support and the resting height of
+        that orientation."""
+        if self.scene.task.kind == "stack":
+            flat = 1.0 - obj[:, 2, :3].pow(4).sum(-1) - 0.5 * math.sin(2 * math.radians(self.cfg.upright_tol_deg)) ** 2
+            return {"place_region": self._centre_region(obj), "place_height": self._height(obj, resting_height(obj,
+                    self.scene.object_dims)), "place_flat": flat[:, None]}  # fmt: skip
+        tilt = 1.0 - obj[:, 2, 2] - (1.0 - math.cos(math.radians(self.cfg.upright_tol_deg)))
+        rest = obj.new_full((len(obj),), self.scene.rest_height)
+        return {"place_region": self._region(obj), "place_height": self._height(obj, rest),
+                "place_upright": tilt[:, None]}  # fmt: skip
 
     def _region(self, obj: Tensor) -> Tensor:
         """``(B, 16)``: the 4 bottom corners of the object box inside the region, g = bound violations (m)."""
         dx, dy, dz = self.scene.object_dims
         corners = obj.new_tensor([[sx * dx / 2, sy * dy / 2, -dz / 2] for sx in (-1, 1) for sy in (-1, 1)])
-        xy = transform_points_t(obj, corners)[..., :2]  # (B, 4, 2)
-        x0, x1, y0, y1 = self.scene.region
-        g = torch.stack([x0 - xy[..., 0], xy[..., 0] - x1, y0 - xy[..., 1], xy[..., 1] - y1], dim=-1)
-        return g.reshape(len(obj), -1)
+        return self._inside_region(transform_points_t(obj, corners)[..., :2]).reshape(len(obj), -1)
 
-    def _height(self, obj: Tensor) -> Tensor:
-        """``(B, 2)``: rest height ≤ z − place_top ≤ rest height + rest_band."""
+    def _centre_region(self, obj: Tensor) -> Tensor:
+        """``(B, 4)``: the object's centre inside the region (for a stack: the support's centre ± its tolerance)."""
+        return self._inside_region(obj[:, :2, 3])
+
+    def _inside_region(self, xy: Tensor) -> Tensor:
+        """Bound violations ``(..., 4)`` (m) of points ``(..., 2)`` against the region."""
+        x0, x1, y0, y1 = self.scene.region
+        return torch.stack([x0 - xy[..., 0], xy[..., 0] - x1, y0 - xy[..., 1], xy[..., 1] - y1], dim=-1)
+
+    def _height(self, obj: Tensor, rest: Tensor) -> Tensor:
+        """``(B, 2)``: rest ≤ z − place_top ≤ rest + rest_band, ``rest (B,)`` the centre's resting height (m)."""
         z = obj[:, 2, 3] - self.scene.place_top
-        lo = self.scene.rest_height
-        return torch.stack([lo - z, z - (lo + self.cfg.rest_band)], dim=-1)
+        return torch.stack([rest - z, z - (rest + self.cfg.rest_band)], dim=-1)
+
+
+def resting_height(obj: Tensor, dims: tuple[float, float, float], eps: float = 0.003) -> Tensor:
+    """Height ``(B,)`` (m) of the centre of a box ``dims`` at poses ``obj (B, 4, 4)`` over the face it rests on:
+    ½·Σ_j |R_zj|·d_j, with |·| smoothed as sqrt(·² + eps²) so that roll and pitch have gradients at axis-aligned
+    poses (there it is ½·eps·(sum of the two horizontal dims) too high: 0.15 mm for 5 cm sides)."""
+    r = obj[:, 2, :3]
+    return 0.5 * (torch.sqrt(r * r + eps * eps) * obj.new_tensor(dims)).sum(-1)

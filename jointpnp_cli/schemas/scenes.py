@@ -34,5 +34,5 @@ class ScenesConfig:
     seed: int = 2024
     unreachable_target: UnreachableTargetSuite = field(default_factory=UnreachableTargetSuite)
     clutter_pack: ClutterPackSuite = field(default_factory=ClutterPackSuite)
-    inline: SequenceSuite = field(default_factory=lambda: SequenceSuite(n_scenes=1, n_objects=4))
-    stack: SequenceSuite = field(default_factory=lambda: SequenceSuite(n_scenes=1, n_objects=5))
+    inline: SequenceSuite = field(default_factory=lambda: SequenceSuite(n_scenes=5, n_objects=4))
+    stack: SequenceSuite = field(default_factory=lambda: SequenceSuite(n_scenes=5, n_objects=5))

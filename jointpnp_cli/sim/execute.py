@@ -45,6 +45,7 @@ if TYPE_CHECKING:
 
 PHASES = ("to_pregrasp", "approach", "close", "lift", "hold", "transfer", "descend", "touchdown", "relax", "open",
           "retract", "settle")  # fmt: skip
+SUPPORT_BAND = 0.01  # m: contacts this close to the carried object's lowest point hold it up
 CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
 
 
@@ -213,9 +214,11 @@ class _Runner:
         self.end()
 
     def supported(self) -> bool:
-        """The carried object touches a body other than the robot (its support)."""
+        """The carried object rests on something: it touches a body other than the robot within ``SUPPORT_BAND``
+        of its lowest point (a neighbour touched on the side does not hold it up)."""
         contacts = self.client.getContactPoints(bodyA=self.body)
-        return any(c[2] != self.robot for c in contacts)
+        low = self.client.getAABB(self.body)[0][2]
+        return any(c[2] != self.robot and c[5][2] <= low + SUPPORT_BAND for c in contacts)
 
     def _reached(self, q_end: np.ndarray) -> bool:
         if float(np.abs(self.world.arm_q() - q_end).max()) <= self.ex.blocked_tol:

@@ -7,11 +7,12 @@ the object poses and finger contacts recorded at the end of each phase:
   after the lift, still touched by ≥ 2 finger links at the pre-place point (end of the transfer), and, when
   picking from clutter, no other object on the pick table knocked over by then;
 * **place success**: grasp success, the object not lost on the way down, and after release and settling it
-  rests on the placement surface (its lowest point within ``height_tol`` of the region table's top; for a
-  ``stack`` task also on top of another object), its centre (bounding-box centre, x-y) inside the region
-  (``task.bounds`` or the region table's footprint) ± ``region_margin``, upright (tilt < ``tilt_max_deg``
-  from how it stood at the start), and every other object still upright and within ``knocked_shift`` m of
-  where it was;
+  rests on the placement surface (its lowest point within ``height_tol`` of the region table's top; on a
+  stack: touching the support block, its lowest point within ``height_tol`` of the support's top), its centre
+  (bounding-box centre, x-y) inside the region (``task.bounds`` or the region table's footprint) ±
+  ``region_margin``, upright (tilt < ``tilt_max_deg`` from how it stood at the start — or, on a stack, from the
+  planned orientation, which may lay it on a side), and every other object still upright and within
+  ``knocked_shift`` m of where it was;
 * **placement likelihood**: ``likelihood(pose)`` of the achieved 4×4 body pose when the placement succeeded, else
   0 (the callable comes from the caller, so this module does not import the planner).
 
@@ -40,8 +41,8 @@ Likelihood = Callable[[np.ndarray], float]
 MIN_FINGER_LINKS = 2  # finger links that must touch the object for it to count as held
 GRASP_REASONS = ("arm_blocked", "pick_object_knocked", "grasp_failed", "not_lifted", "dropped_in_transfer",
                  "knocked_over_clutter")  # fmt: skip
-PLACE_REASONS = ("dropped_in_descent", "arm_blocked", "knocked_over_clutter", "not_on_surface", "outside_region",
-                 "fell_over")  # fmt: skip
+PLACE_REASONS = ("dropped_in_descent", "arm_blocked", "knocked_over_clutter", "not_on_surface", "not_on_stack",
+                 "outside_region", "fell_over")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -119,16 +120,11 @@ def _aabb(world: World, name: str) -> tuple[np.ndarray, np.ndarray]:
     return np.array(low), np.array(high)
 
 
-def _supported_by_object(world: World, name: str, tol: float) -> bool:
-    """Whether ``name`` rests on another object: touching (within ``tol``) one whose top is near its bottom."""
-    bottom = _aabb(world, name)[0][2]
-    body = world.body_ids[name]
-    for other, oid in world.body_ids.items():
-        if other == name or not world.client.getClosestPoints(body, oid, distance=tol):
-            continue
-        if abs(_aabb(world, other)[1][2] - bottom) <= tol:
-            return True
-    return False
+def _rests_on(world: World, name: str, support: str, tol: float) -> bool:
+    """Whether ``name`` rests on the object ``support``: touching it (within ``tol``), its lowest point within
+    ``tol`` of the support's top."""
+    touching = world.client.getClosestPoints(world.body_ids[name], world.body_ids[support], distance=tol)
+    return bool(touching) and abs(_aabb(world, support)[1][2] - _aabb(world, name)[0][2]) <= tol
 
 
 # ----------------------------------------------------------------------------- judgement
@@ -162,7 +158,8 @@ def _grasp_failure(ex: Execution, world: World, scene: SceneSpec, cfg: OutcomeCo
     return None
 
 
-def _place_failure(ex: Execution, world: World, scene: SceneSpec, task: TaskSpec, cfg: OutcomeConfig) -> _Judged | None:
+def _place_failure(ex: Execution, world: World, scene: SceneSpec, task: TaskSpec, cfg: OutcomeConfig,
+                   support: str | None, upright: Pose) -> _Judged | None:  # fmt: skip
     """Why the placement failed after a successful grasp (None when it succeeded), from the final state."""
     if ex.stopped_in == "descend":  # a stop after the release (retract) leaves a placement to judge
         return _Judged("descend", "dropped_in_descent" if ex.stop_reason == "object_lost" else ex.stop_reason)
@@ -170,13 +167,14 @@ def _place_failure(ex: Execution, world: World, scene: SceneSpec, task: TaskSpec
     others = set(ex.start_poses) - {ex.pick}
     if knocked_objects(ex.start_poses, now, cfg, others):  # the root cause when the object fell too
         return _Judged("place", "knocked_over_clutter")
-    gap = _surface_gap(world, ex.pick, scene, task)
-    on_stack = task.cost == "stack" and _supported_by_object(world, ex.pick, cfg.height_tol)
-    if abs(gap) > cfg.height_tol and not on_stack:
+    if support is not None:
+        if not _rests_on(world, ex.pick, support, cfg.height_tol):
+            return _Judged("place", "not_on_stack")
+    elif abs(_surface_gap(world, ex.pick, scene, task)) > cfg.height_tol:
         return _Judged("place", "not_on_surface")
     if _region_distance(world, ex.pick, scene, task) > cfg.region_margin:
         return _Judged("place", "outside_region")
-    if tilt_from(ex.start_poses[ex.pick], now[ex.pick]) >= cfg.tilt_max_deg:
+    if tilt_from(upright, now[ex.pick]) >= cfg.tilt_max_deg:
         return _Judged("place", "fell_over")
     return None
 
@@ -200,12 +198,16 @@ def judge(
     cfg: Config | OutcomeConfig,
     likelihood: Likelihood | None = None,
     task: TaskSpec | None = None,
+    support: str | None = None,
+    upright: Pose | None = None,
 ) -> Outcome:
     """Judge ``execution`` of ``pick`` in ``world`` (its state now: after the release and settling).
 
     ``before``: every object's world pose before the execution (None: the execution's ``start_poses``);
     ``cfg``: the whole config or its ``outcome`` group; ``likelihood``: G(4×4 achieved body pose, world) → [0, 1]
-    (None: NaN for a success, unknown); ``task``: the task to judge against (default ``scene.task``).
+    (None: NaN for a success, unknown); ``task``: the task to judge against (default ``scene.task``);
+    ``support``: the object the placement must rest on (a stack; None: the region table); ``upright``: the body
+    pose whose world-up must stay up (default: the start pose; a stack's plan may lay a block on its side).
     """
     ocfg = cfg.outcome if isinstance(cfg, Config) else cfg
     task = task or scene.task
@@ -217,14 +219,15 @@ def judge(
     failure = _grasp_failure(execution, world, scene, ocfg, lifted)
     grasp_ok = failure is None
     if failure is None:
-        failure = _place_failure(execution, world, scene, task, ocfg)
+        failure = _place_failure(execution, world, scene, task, ocfg, support, upright or start)
     place_ok = failure is None
     pose = final.matrix()
     value = (math.nan if likelihood is None else float(likelihood(pose))) if place_ok else 0.0
     others = set(execution.start_poses) - {pick}
     return Outcome(
         grasp_ok, place_ok, value, knocked_objects(execution.start_poses, world.object_poses(), ocfg, others),
-        failure.stage if failure else "", failure.reason if failure else "", pose, lifted, tilt_from(start, final),
+        failure.stage if failure else "", failure.reason if failure else "", pose, lifted,
+        tilt_from(upright or start, final),
         _surface_gap(world, pick, scene, task), _region_distance(world, pick, scene, task),
     )  # fmt: skip
 

@@ -1,0 +1,127 @@
+"""Sequence tasks (issue #8): the kept scene model's incremental SDF update against rebuilds (the same cloud moved,
+and a fresh re-sensing), the row of a sequence from its steps, and a real sequence whose failed step stops it."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from jointpnp_cli.cli import app
+from jointpnp_cli.config import compose
+from jointpnp_cli.geometry import Pose, yaw_quat
+from jointpnp_cli.perception import object_frame, sense
+from jointpnp_cli.records import TrialRecord
+from jointpnp_cli.scene.spec import load_scene
+from jointpnp_cli.scene_model import SceneModel, agreement, box_points, field_values
+from jointpnp_cli.scene_sdf import SceneSDF, TablePlane, build_scene_sdf
+from jointpnp_cli.sequence import sequence_record
+from jointpnp_cli.sim.world import World
+
+REPO = Path(__file__).resolve().parents[1]
+INLINE = REPO / "scenes" / "inline" / "inline_000.yaml"
+STACK = REPO / "scenes" / "stack" / "stack_000.yaml"
+STOP = Path(__file__).parent / "data" / "sequence_stop.yaml"
+runner = CliRunner()
+
+
+def _teleport(world: World, name: str, pose: Pose) -> np.ndarray:
+    """Put ``name`` at ``pose`` (no physics) and return its world-frame motion (4, 4)."""
+    before = world.object_pose(name).matrix()
+    world.client.resetBasePositionAndOrientation(world.body_ids[name], pose.position.tolist(), pose.quat.tolist())
+    return world.object_pose(name).matrix() @ np.linalg.inv(before)
+
+
+@pytest.mark.sim
+def test_moved_grid_equals_a_rebuild_of_the_moved_cloud_and_of_a_fresh_sensing() -> None:
+    """A cup carried to the place table: (1) the moved grid equals a grid rebuilt from the same cloud moved by the
+    same motion within one voxel everywhere near its surface in the touched region (the update loses nothing);
+    (2) against a fresh re-sensing from the new spot, the model's distances at the newly seen surface agree with
+    the rebuild's within one voxel (median; p95 within two: the two views see different sides)."""
+    cfg = compose([])
+    scene = load_scene(INLINE)
+    voxel = cfg.sdf.resolution
+    with World.build(scene, cfg) as world:
+        obs = sense(world, cfg, np.random.default_rng(0), pick="cup4")
+        model = SceneModel.from_observation(scene, obs, cfg)
+        lift = world.object_pose("cup4").position[2]
+        motion = _teleport(world, "cup4", Pose(np.array([0.50, 0.30, lift]), yaw_quat(0.7)))
+        update_s = model.move("cup4", motion)
+        moved = obs.objects["cup4"].points @ motion[:3, :3].T + motion[:3, 3]
+        tables = [TablePlane.from_spec(t) for t in scene.tables]  # the same extrusion down to the table
+        grid = build_scene_sdf({"cup4": (moved, object_frame(moved).matrix())}, tables, cfg.sdf).grids["cup4"]
+        rebuilt = SceneSDF((), cfg.sdf.truncation)
+        rebuilt.add(grid)
+        region = box_points(model.pose("cup4"), model.dims["cup4"], 0.02, voxel)
+        a, b = field_values((model.without(n for n in model.field.grids if n != "cup4"), rebuilt), region, cfg)
+        near = (np.abs(a) <= 2 * voxel) | (np.abs(b) <= 2 * voxel)
+        assert near.sum() > 500
+        assert float(np.abs(a - b)[near].max()) <= voxel
+        fresh = sense(world, cfg, np.random.default_rng(1), pick="cup2")
+        check = agreement(model, fresh, "cup4", cfg, update_s)
+    assert check.n > 100 and check.median_m <= voxel and check.p95_m <= 2 * voxel
+    assert check.update_s < 0.02 < check.rebuild_s  # moving a grid vs building every object's grid again
+
+
+@pytest.mark.sim
+def test_a_block_laid_on_its_side_is_moved_in_se3_and_agrees_with_re_sensing() -> None:
+    """The stack's tall block turned onto its side and set on the place table: the model (grids unclipped for a
+    stack) puts its surface where the cameras now see it (median within one voxel)."""
+    cfg = compose([])
+    scene = load_scene(STACK)
+    with World.build(scene, cfg) as world:
+        obs = sense(world, cfg, np.random.default_rng(0), pick="block5")
+        model = SceneModel.from_observation(scene, obs, cfg)
+        assert not model.sdf_cfg.clip_at_table
+        side = Pose.from_matrix(np.block([[np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]]), np.c_[[0.45, 0.40, 0.025]]],
+                                          [np.zeros((1, 3)), np.ones((1, 1))]]))  # fmt: skip
+        model.move("block5", _teleport(world, "block5", side))
+        assert model.top("block5") == pytest.approx(0.05, abs=0.006)  # lying: its 5 cm side is vertical
+        fresh = sense(world, cfg, np.random.default_rng(1), pick="block1")
+        check = agreement(model, fresh, "block5", cfg)
+    assert check.n > 50 and check.median_m <= cfg.sdf.resolution
+
+
+def test_sequence_record_is_the_whole_sequence_and_counts_steps() -> None:
+    base = TrialRecord("inline", "s", "joint", 0, 7, "ok")
+    ok = TrialRecord("inline", "s", "joint", 0, 7, "ok", grasp_success=True, place_success=True, steps_grasped=1,
+                     steps_placed=1, placement_likelihood=0.9, planned_likelihood=1.0, plan_time_s=2.0,
+                     plans_tried=2, max_violation=1e-4)  # fmt: skip
+    bad = TrialRecord("inline", "s", "joint", 0, 8, "ok", "place", "fell_over", grasp_success=True, steps_grasped=1,
+                      planned_likelihood=0.8, plan_time_s=3.0, plans_tried=1, max_violation=2e-4)  # fmt: skip
+    row = sequence_record(base, [ok, ok, bad], length=4)
+    assert (row.grasp_success, row.place_success, row.steps, row.steps_grasped, row.steps_placed) == (
+        False, False, 4, 3, 2)  # fmt: skip
+    assert (row.failed_step, row.status, row.failure_stage, row.failure_reason) == (2, "ok", "place", "fell_over")
+    assert row.placement_likelihood == pytest.approx((0.9 + 0.9) / 4)
+    assert row.planned_likelihood == pytest.approx((1.0 + 1.0 + 0.8) / 3)
+    assert (row.plan_time_s, row.plans_tried, row.max_violation) == (7.0, 5, 2e-4)
+    assert math.isnan(row.exec_time_s) and row.seed == 7
+    whole = sequence_record(base, [ok, ok], length=2)
+    assert whole.place_success and whole.grasp_success and whole.failed_step == -1 and whole.failure_reason == ""
+
+
+@pytest.mark.sim
+@pytest.mark.slow
+def test_a_failed_step_stops_the_sequence_with_its_reason(tmp_path: Path) -> None:
+    """Step 1 places the sugar box (physics); step 2's can stands out of reach, so no plan; step 3 is never
+    tried. The trial's outcome.json lists two steps, names the failed one, and the pictures are written."""
+    result = runner.invoke(app, ["plan", str(STOP), "--method", "joint", "--out", str(tmp_path),
+                                 "sim.render.width=320", "sim.render.height=240"])  # fmt: skip
+    assert result.exit_code == 1, result.output
+    out = json.loads((tmp_path / "outcome.json").read_text())
+    assert (out["n_steps"], out["steps_grasped"], out["steps_placed"], out["failed_step"]) == (3, 1, 1, 1)
+    assert not out["place_success"] and out["status"] == "plan_failed" and out["failure_stage"] == "plan"
+    steps = out["steps"]
+    assert [s["object"] for s in steps] == ["box", "far_can"]
+    assert steps[0]["grasp_success"] and steps[0]["place_success"] and not steps[1]["grasp_success"]
+    assert steps[1]["failure_reason"] == out["failure_reason"] != ""
+    check = steps[0]["sdf_check"]
+    assert check is not None and check["median_m"] <= check["voxel"]
+    for name in ("steps/1_box/final.png", "steps/1_box/grasp.png", "steps/2_far_can/plan.json", "strip.png"):
+        assert (tmp_path / name).is_file(), name
+    assert not (tmp_path / "steps" / "3_last_box").exists()
