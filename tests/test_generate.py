@@ -111,15 +111,15 @@ def test_clutter_pack_protocol(cfg: Config) -> None:
 
 
 def test_sequence_suites(cfg: Config) -> None:
-    (inline,) = generate_suite("inline", None, cfg.scenes.seed, cfg, check=False)
-    (stack,) = generate_suite("stack", None, cfg.scenes.seed, cfg, check=False)
-    assert inline.task.cost == "inline" and len(inline.task.sequence) == 4
-    assert all(resolve_model(o.model).category == "cup" for o in inline.pick_objects)
-    line = inline.task.extra["line"]
-    assert inline.table("place_table").contains(line["point"]) and isinstance(line["angle"], float)
-    assert stack.task.cost == "stack" and len(stack.task.sequence) == 5
-    assert all(resolve_model(o.model).category == "block" for o in stack.pick_objects)
-    assert stack.table("place_table").contains(stack.task.extra["stack"]["xy"], margin=0.1)
+    for inline in generate_suite("inline", None, cfg.scenes.seed, cfg, check=False):
+        assert inline.task.cost == "inline" and len(inline.task.sequence) == 4
+        assert all(resolve_model(o.model).category == "cup" for o in inline.pick_objects)
+        line = inline.task.extra["line"]
+        assert inline.table("place_table").contains(line["point"]) and isinstance(line["angle"], float)
+    for stack in generate_suite("stack", None, cfg.scenes.seed, cfg, check=False):
+        assert stack.task.cost == "stack" and len(stack.task.sequence) == 5
+        assert all(resolve_model(o.model).category == "block" for o in stack.pick_objects)
+        assert stack.table("place_table").contains(stack.task.extra["stack"]["xy"], margin=0.1)
 
 
 def test_quickstart_is_easy(cfg: Config) -> None:

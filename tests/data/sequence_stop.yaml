@@ -1,5 +1,6 @@
-# A three-step sequence whose second object stands out of the arm's reach (1.28 m from the base): step 1 places
-# the sugar box, step 2 cannot be planned, step 3 must never be tried (tests/test_sequence.py).
+# The quickstart scene as a three-step sequence: step 1 is the quickstart's pick and place of the sugar box, the
+# second object stands out of the arm's reach (1.28 m from the base) so step 2 cannot be planned, and step 3 must
+# never be tried (tests/test_sequence.py).
 name: sequence_stop
 suite: examples
 seed: 2024
@@ -28,9 +29,21 @@ objects:
 - name: last_box
   model: ycb/pudding_box
   on: pick_table
-  xy: [0.60, -0.55]
+  xy: [0.70, -0.60]
   yaw: 0.0
   role: pick
+- name: c1
+  model: ycb/soup_can
+  on: place_table
+  xy: [0.9, 0.6]
+  yaw: 0.0
+  role: clutter
+- name: c2
+  model: ycb/cracker_box
+  on: place_table
+  xy: [0.45, 0.62]
+  yaw: 0.0
+  role: clutter
 task:
   cost: target
   alpha: 1.0
