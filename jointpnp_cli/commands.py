@@ -174,8 +174,9 @@ def _plan_only(scene: SceneSpec, method: str, cfg: Config, folder: Path, console
 
 
 def _plan_and_execute(scene: SceneSpec, method: str, cfg: Config, folder: Path, console: Console) -> int:
-    from jointpnp_cli.pipeline import print_outcome, trial
+    from jointpnp_cli.pipeline import trial
     from jointpnp_cli.planning.plan import print_summary
+    from jointpnp_cli.trial_report import print_outcome
 
     with console.status(f"planning and executing {scene.name} with {method} …"):
         result = trial(scene, method, cfg, cfg.seed, folder)

@@ -62,13 +62,16 @@ class SceneModel:
         self.placed: list[str] = []
 
     @classmethod
-    def from_observation(cls, scene: SceneSpec, obs: Observation, cfg: Config) -> SceneModel:
-        """One grid per non-empty sensed cloud, in the cloud's object frame, extruded to the table under it. For
-        a stack the grids are not clipped at the table: a block may later lie on what was its bottom face."""
+    def from_observation(
+        cls, scene: SceneSpec, obs: Observation, cfg: Config, exclude: Iterable[str] = ()
+    ) -> SceneModel:
+        """One grid per non-empty sensed cloud (but those of ``exclude``), in the cloud's object frame, extruded to
+        the table under it. For a stack the grids are not clipped at the table: a block may later lie on what was
+        its bottom face."""
         sdf_cfg = dataclasses.replace(cfg.sdf, clip_at_table=cfg.sdf.clip_at_table and scene.task.cost != "stack")
-        field, dims = SceneSDF((), cfg.sdf.truncation), {}
+        field, dims, skip = SceneSDF((), cfg.sdf.truncation), {}, set(exclude)
         for name, cloud in obs.objects.items():
-            if len(cloud) == 0:
+            if len(cloud) == 0 or name in skip:
                 continue
             frame = object_frame(cloud, cfg.perception.frame_yaw)
             grid = build_object_sdf(cloud.points, frame.matrix(), sdf_cfg, table_z=_table_under(scene, frame.matrix()))

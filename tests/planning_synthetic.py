@@ -13,7 +13,8 @@ from jointpnp_cli.grasp.model import GraspModel
 from jointpnp_cli.hand_geometry import HandGeometry, make_hand_geometry
 from jointpnp_cli.kinematics import ArmKinematics
 from jointpnp_cli.planning.costs import PlacementTask
-from jointpnp_cli.planning.problem import GraspScorer, PlanScene
+from jointpnp_cli.planning.grasp_scorer import GraspScorer
+from jointpnp_cli.planning.problem import PlanScene
 from jointpnp_cli.planning.smooth import softmin
 from jointpnp_cli.scene_sdf import TablePlane
 

@@ -13,7 +13,7 @@ from planning_synthetic import DIMS, F64, make_hand, make_scene, make_scorer, pl
 from jointpnp_cli.geometry import euler_to_matrix_t
 from jointpnp_cli.kinematics import ArmKinematics
 from jointpnp_cli.planning.costs import PlacementTask, task_cost
-from jointpnp_cli.planning.init import stack_candidates
+from jointpnp_cli.planning.init_stack import stack_candidates
 from jointpnp_cli.planning.problem import PickPlaceProblem, PlanScene, resting_height
 from jointpnp_cli.scene_sdf import TablePlane
 

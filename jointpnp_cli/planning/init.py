@@ -29,7 +29,8 @@ from jointpnp_cli.geometry import euler_to_matrix_t, transform_points_t
 from jointpnp_cli.hand_geometry import HandGeometry, hand_points
 from jointpnp_cli.kinematics import ArmKinematics
 from jointpnp_cli.planning.costs import task_cost
-from jointpnp_cli.planning.problem import GraspScorer, PlanScene, grasp_vector, invert
+from jointpnp_cli.planning.grasp_scorer import GraspScorer
+from jointpnp_cli.planning.problem import PlanScene, grasp_vector, invert
 from jointpnp_cli.robot import ARM_JOINT_Z
 
 SHOULDER = (0.0, 0.0, ARM_JOINT_Z[1])  # joint 2; the wrist centre (joint 6) stays 0.4 … 0.8 m from it
@@ -294,32 +295,6 @@ def place_candidates(
         found.append(np.column_stack([xs[i], ys[j], np.full(len(i), yaw)]))
     cand = np.concatenate(found) if found else np.zeros((0, 3))
     return _rank(cand, scene, hand, palm_in_object, cfg, limit)
-
-
-FACES = ((0.0, 0.0), (math.pi, 0.0), (math.pi / 2, 0.0), (-math.pi / 2, 0.0), (0.0, math.pi / 2), (0.0, -math.pi / 2))
-"""(roll, pitch) that put each of the box's six faces down (stack placements, SE(3))."""
-
-
-def stack_candidates(
-    scene: PlanScene, hand: HandGeometry, palm_in_object: Tensor, cfg: PlanningConfig, limit: int
-) -> PlaceCandidates:
-    """Up to ``limit`` SE(3) placements on the stack for one grasp: the object on each of its six faces at
-    ``cfg.yaws`` headings, centred on the support (the region's centre) at the resting height of that face
-    (+ half the rest band), wrist-reachable, ranked by the task cost (which prefers the lowest stack)."""
-    x0, x1, y0, y1 = scene.region
-    like = scene.object_pose
-    rows = [(r, p, -math.pi + 2 * math.pi * k / cfg.yaws) for r, p in FACES for k in range(cfg.yaws)]
-    rot = euler_to_matrix_t(like.new_tensor(rows))  # (C, 3, 3) = Rz(yaw)·Ry(pitch)·Rx(roll)
-    poses = torch.eye(4, dtype=like.dtype, device=like.device).repeat(len(rows), 1, 1)
-    poses[:, :3, :3] = rot
-    half = 0.5 * (rot[:, 2, :].abs() * like.new_tensor(scene.object_dims)).sum(-1)
-    poses[:, 0, 3], poses[:, 1, 3] = 0.5 * (x0 + x1), 0.5 * (y0 + y1)
-    poses[:, 2, 3] = scene.place_top + half + cfg.rest_band / 2
-    poses = poses[wrist_reachable(poses @ palm_in_object, hand)]
-    with torch.no_grad():
-        cost = task_cost(scene.task, poses) if len(poses) else poses.new_zeros(0)
-    order = torch.argsort(cost)[:limit]
-    return PlaceCandidates(poses[order], cost[order])
 
 
 def _inside(xs: np.ndarray, ys: np.ndarray, yaw: float, scene: PlanScene) -> np.ndarray:

@@ -27,6 +27,7 @@ from jointpnp_cli.config import Config
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.hand_geometry import HandGeometry
 from jointpnp_cli.kinematics import ArmKinematics
+from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.init import (
     GraspSamples,
     PlaceInit,
@@ -35,9 +36,9 @@ from jointpnp_cli.planning.init import (
     reachable_places,
     region_occupancy,
     sample_grasps,
-    stack_candidates,
 )
-from jointpnp_cli.planning.problem import N_ARM, GraspScorer, PickPlaceProblem, PlanScene, Stage
+from jointpnp_cli.planning.init_stack import stack_candidates
+from jointpnp_cli.planning.problem import N_ARM, PickPlaceProblem, PlanScene, Stage
 from jointpnp_cli.planning.solver import SolveResult, SolveStatus, solve, solve_ranked
 
 SCREEN_TOL = 1e-2  # sampling: pairs within this violation are ranked by cost first

@@ -26,8 +26,9 @@ from jointpnp_cli.hand_geometry import make_hand_geometry
 from jointpnp_cli.kinematics import ArmKinematics
 from jointpnp_cli.perception import Observation, sense, voxel_downsample
 from jointpnp_cli.planning.costs import PlacementTask, from_scene
+from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.methods import MethodResult, PlanContext, get_method, verdict
-from jointpnp_cli.planning.problem import GraspScorer, PlanScene, grasp_vector, invert
+from jointpnp_cli.planning.problem import PlanScene, grasp_vector, invert
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.scene_model import SceneModel, Surroundings
 from jointpnp_cli.scene_sdf import SceneSDF, TablePlane
@@ -129,7 +130,7 @@ def build_plan_scene(
     from a :class:`~jointpnp_cli.scene_model.SceneModel` kept over a sequence; default: built from ``obs``), the
     task. On a stack the placement surface is the support's top: region = its centre ± ``planning.stack_tol``."""
     device = torch_device(cfg)
-    around = around or SceneModel.from_observation(scene, obs, cfg).surroundings(obs.pick)
+    around = around or SceneModel.from_observation(scene, obs, cfg, exclude=(obs.pick,)).surroundings(obs.pick)
     tables = tuple(TablePlane.from_spec(t) for t in scene.tables)
     pick_table = scene.table(scene.object(obs.pick).on)
     frame = obs.object_frame
