@@ -92,12 +92,14 @@ class _StageFailure(Exception):
 
 
 def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: Config | MotionConfig,
-                    seed: int = 0, support: tuple[str, ...] = ()) -> PickPlaceMotion | MotionFailure:  # fmt: skip
+                    seed: int = 0, support: tuple[str, ...] = (),
+                    home: JointVector | None = None) -> PickPlaceMotion | MotionFailure:  # fmt: skip
     """Motion for a :class:`~jointpnp_cli.planning.plan.PickPlacePlan` in the world perceived as ``obs``
     (:class:`~jointpnp_cli.perception.Observation`) with the tables of ``scene`` (:class:`SceneSpec`), from
     ``q_home`` (7,) rad. ``support``: sensed objects the placement rests on (a stack), which the descent and the
-    retract may touch like the placement table. ``times``: seconds per segment, ``checker`` (building the
-    perceived world), ``total``.
+    retract may touch like the placement table. ``home``: also plan ``to_home``, from the retract's end back to
+    ``home`` with the object left at its planned place (a sequence's next step starts there, and its cameras see
+    past the arm). ``times``: seconds per segment, ``checker`` (building the perceived world), ``total``.
 
     A plan that turns the object (SE(3), a stack) has different palm tilts at grasp and at place: its transfer is
     planned free, not orientation-held."""
@@ -112,8 +114,13 @@ def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: C
                                         mcfg.margin) as checker:  # fmt: skip
         stages.times["checker"] = time.perf_counter() - t
         try:
-            segments = _plan_segments(MotionPlanner(checker, mcfg, seed), plan, scene, obs, np.asarray(q_home), stages,
-                                      support)  # fmt: skip
+            mp = MotionPlanner(checker, mcfg, seed)
+            segments = _plan_segments(mp, plan, scene, obs, np.asarray(q_home), stages, support)
+            if home is not None:
+                checker.detach(plan.object_place)
+                back = stages.run("to_home", lambda: mp.free(segments["retract"].end, np.asarray(home),
+                                                             "no_motion_to_home"))  # fmt: skip
+                segments["to_home"] = Segment("to_home", back)
         except _StageFailure as exc:
             return exc.failure
     stages.times["total"] = stages.elapsed()

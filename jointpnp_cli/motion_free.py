@@ -34,7 +34,8 @@ from jointpnp_cli.schemas.motion import MotionConfig
 
 WAYPOINT_STEP = 0.05  # rad: largest joint change between the waypoints of a free segment
 REASONS = ("no_plan", "start_in_collision", "no_ik_pregrasp", "no_motion_to_pregrasp", "approach_blocked",
-           "lift_blocked", "no_ik_preplace", "descent_blocked", "no_motion_to_preplace", "retract_blocked")  # fmt: skip
+           "lift_blocked", "no_ik_preplace", "descent_blocked", "no_motion_to_preplace", "retract_blocked",
+           "no_motion_to_home")  # fmt: skip
 
 
 class MotionError(Exception):

@@ -8,9 +8,9 @@ robot at the planned grasp and placement) and ``final.png`` (after the release a
 A sequence task (``task.sequence``: several objects, placed in order on the same world) runs one *step* per
 object: sense (the arm is stowed for the cameras) → plan with the :class:`~jointpnp_cli.scene_model.SceneModel`
 kept since the first step (the placed objects' grids moved by their achieved motion, nothing rebuilt; on a stack
-the last block is the support) → motion from where the arm is → execute → judge. Each step's sensing also checks
-the model against a rebuild from that fresh sensing around the object placed before (:func:`agreement`); a
-final sensing checks the last one. The first failed step stops the sequence. Its files go to
+the last block is the support) → motion, ending back at home (``to_home``) → execute → judge. Each step's
+sensing also checks the model against a rebuild from that fresh sensing around the object placed before
+(:func:`agreement`); a final sensing checks the last one. The first failed step stops the sequence. Its files go to
 ``steps/<k>_<object>/``; the trial's ``outcome.json`` lists the ``steps`` and ``strip.png`` puts their final
 pictures side by side (:mod:`jointpnp_cli.sequence`).
 
@@ -144,15 +144,15 @@ def _run_sequence(
         elif moved is not None:
             result.steps[-2].check = agreement(model, obs, moved[0], cfg, moved[1])
         around = model.surroundings(name)
-        before = world.object_poses()
         _plan_to_outcome(world, scene, obs, method, cfg, seed + k, step_dir, step, times, around)
         step.record = _with_times(step.record, times)
-        if not step.record.place_success:
+        if not step.record.place_success or step.execution is None:
             break
-        moved = (name, model.move(name, world.object_pose(name).matrix() @ np.linalg.inv(before[name].matrix())))
+        before = step.execution.start_poses[name].matrix()
+        moved = (name, model.move(name, world.object_pose(name).matrix() @ np.linalg.inv(before)))
         model.placed.append(name)
     if moved is not None and model is not None and moved[0] == picks[-1]:
-        final = _sense(world, cfg, rng, picks[-1], Trial(result.record), {})
+        final = _sense(world, cfg, rng, picks[-1], None, {})
         if final is not None:
             result.steps[-1].check = agreement(model, final, moved[0], cfg, moved[1])
     last = result.steps[-1]
@@ -167,14 +167,15 @@ def _run_sequence(
 
 
 def _sense(
-    world: World, cfg: Config, rng: np.random.Generator, pick: str, result: Trial, times: dict[str, float]
+    world: World, cfg: Config, rng: np.random.Generator, pick: str, result: Trial | None, times: dict[str, float]
 ) -> Observation | None:
-    """The cameras' observation with ``pick`` as the pick object, or None (``result`` says why)."""
+    """The cameras' observation with ``pick`` as the pick object, or None (``result``, if given, says why)."""
     try:
         with timed(times, "sense"):
             return sense(world, cfg, rng, pick=pick)
     except SensingError as exc:
-        result.record = replace(result.record, status="plan_failed", failure_stage="sense", failure_reason=str(exc))
+        if result is not None:
+            result.record = replace(result.record, status="plan_failed", failure_stage="sense", failure_reason=str(exc))
         return None
 
 
@@ -204,7 +205,7 @@ def _plan_to_outcome(
         return
     stack = around.stack if around is not None else ()
     with timed(times, "motion"):
-        chosen = _motion(world, scene, obs, plan, cfg, seed, result, stack)
+        chosen = _motion(world, scene, obs, plan, cfg, seed, result, stack, around is not None)
     if chosen is None:
         worst = result.motion_failures[0] if result.motion_failures else None
         reason = worst.reason if worst else "no_motion"
@@ -218,14 +219,15 @@ def _plan_to_outcome(
 
 def _motion(
     world: World, scene: SceneSpec, obs: Observation, plan: PickPlacePlan, cfg: Config, seed: int, result: Trial,
-    stack: tuple[str, ...] = (),
+    stack: tuple[str, ...] = (), sequence: bool = False,
 ) -> PickPlacePlan | None:  # fmt: skip
     """The first of the plan's candidates with a full motion from the arm's configuration (``result.motion``),
-    or None. ``stack``: objects the placement rests on (the descent may touch them)."""
-    start = world.arm_q()
+    or None. ``stack``: objects the placement rests on (the descent may touch them); in a ``sequence`` the motion
+    ends back at home."""
+    start, home = world.arm_q(), (cfg.robot.home if sequence else None)
     for k, candidate in enumerate(plan.candidates()[: max(cfg.pipeline.motion_retries, 1)]):
         result.record = replace(result.record, plans_tried=k + 1)
-        motion = plan_pick_place(candidate, scene, obs, start, cfg, seed + k, stack)
+        motion = plan_pick_place(candidate, scene, obs, start, cfg, seed + k, stack, home)
         if isinstance(motion, PickPlaceMotion):
             result.motion = motion
             return candidate

@@ -2,8 +2,8 @@
 
 :func:`execute` runs a :class:`~jointpnp_cli.sim.trajectory.PickPlaceMotion` in a :class:`World` whose arm is
 at the motion's start (home): preshape → ``to_pregrasp`` → ``approach`` → ``close`` → ``lift`` → ``hold`` →
-``transfer`` → ``descend`` → ``open`` → ``retract`` → ``settle``. The object is held by friction alone (never a
-constraint between hand and object); the hand is actuated by :class:`HandController` (setting V4).
+``transfer`` → ``descend`` → ``open`` → ``retract`` [→ ``to_home``] → ``settle``. The object is held by friction
+alone (never a constraint between hand and object); the hand is actuated by :class:`HandController` (setting V4).
 
 This module owns the runner: the phases in order, the arm's control and the stop conditions. A segment's targets
 per physics step come from :mod:`jointpnp_cli.sim.timing`; what happened is recorded as the
@@ -43,8 +43,21 @@ from jointpnp_cli.sim.world import World
 if TYPE_CHECKING:
     from jointpnp_cli.kinematics import ArmKinematics
 
-PHASES = ("to_pregrasp", "approach", "close", "lift", "hold", "transfer", "descend", "touchdown", "relax", "open",
-          "retract", "settle")  # fmt: skip
+PHASES = (
+    "to_pregrasp",
+    "approach",
+    "close",
+    "lift",
+    "hold",
+    "transfer",
+    "descend",
+    "touchdown",
+    "relax",
+    "open",
+    "retract",
+    "to_home",
+    "settle",
+)  # fmt: skip (to_home: only when the motion has one)
 SUPPORT_BAND = 0.01  # m: contacts this close to the carried object's lowest point hold it up
 CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
 
@@ -297,4 +310,6 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
     run.grip = None
     run.still("open", ex.open_s)
     retract = motion.retract
-    run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))
+    retracted = run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))
+    if retracted and motion.to_home is not None:
+        run.follow("to_home", motion.to_home)

@@ -39,8 +39,9 @@ class Segment:
 
 @dataclass(frozen=True)
 class PickPlaceMotion:
-    """home → ``to_pregrasp`` → ``approach`` → close → ``lift`` → ``transfer`` → ``descend`` → open → ``retract``.
-    ``preshape`` (rad) is set before the approach; ``times`` are the motion planner's seconds per segment."""
+    """home → ``to_pregrasp`` → ``approach`` → close → ``lift`` → ``transfer`` → ``descend`` → open → ``retract``
+    [→ ``to_home``: back to home clear of the placed object, between the steps of a sequence]. ``preshape`` (rad)
+    is set before the approach; ``times`` are the motion planner's seconds per segment."""
 
     preshape: float
     to_pregrasp: Segment
@@ -50,6 +51,8 @@ class PickPlaceMotion:
     descend: Segment
     retract: Segment
     times: dict[str, float] = field(default_factory=dict)
+    to_home: Segment | None = None
 
     def segments(self) -> tuple[Segment, ...]:
-        return (self.to_pregrasp, self.approach, self.lift, self.transfer, self.descend, self.retract)
+        tail = () if self.to_home is None else (self.to_home,)
+        return (self.to_pregrasp, self.approach, self.lift, self.transfer, self.descend, self.retract, *tail)
