@@ -3,6 +3,7 @@ and a fresh re-sensing), the row of a sequence from its steps, and a real sequen
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 from pathlib import Path
@@ -11,6 +12,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from jointpnp_cli.bench.runner import trial_seed
 from jointpnp_cli.cli import app
 from jointpnp_cli.config import compose
 from jointpnp_cli.geometry import Pose, yaw_quat
@@ -125,3 +127,25 @@ def test_a_failed_step_stops_the_sequence_with_its_reason(tmp_path: Path) -> Non
     for name in ("steps/1_box/final.png", "steps/1_box/grasp.png", "steps/2_far_can/plan.json", "strip.png"):
         assert (tmp_path / name).is_file(), name
     assert not (tmp_path / "steps" / "3_last_box").exists()
+
+
+@pytest.mark.sim
+@pytest.mark.slow
+def test_five_blocks_are_stacked_with_se3_placements(tmp_path: Path) -> None:
+    """``pnp plan scenes/stack/stack_003.yaml`` with the benchmark's seed for it (repeat 0): the joint method stacks
+    all five blocks in physics, each resting on the one before; the tall block is laid on its side (SE(3): its
+    standing axis ends horizontal), and the steps' pictures and the strip are written."""
+    seed = trial_seed(0, "stack", "stack_003", 0)
+    result = runner.invoke(app, ["plan", str(STACK.with_name("stack_003.yaml")), "--out", str(tmp_path), f"seed={seed}",
+                                 "sim.render.width=320", "sim.render.height=240"])  # fmt: skip
+    assert result.exit_code == 0, result.output
+    out = json.loads((tmp_path / "outcome.json").read_text())
+    assert out["place_success"] and (out["n_steps"], out["steps_placed"]) == (5, 5)
+    steps = out["steps"]
+    assert all(s["outcome"]["tilt_deg"] < 20.0 for s in steps)  # within 20° of each planned orientation
+    tall = steps[-1]
+    plan = json.loads((tmp_path / "steps" / f"5_{tall['object']}" / "plan.json").read_text())
+    assert abs(np.asarray(plan["object_place"])[2, 2]) < 0.2  # the object frame's up axis planned horizontal
+    heights = [np.asarray(s["outcome"]["object_pose"])[2, 3] for s in steps]
+    assert all(b > a for a, b in itertools.pairwise(heights))  # each block above the one before
+    assert (tmp_path / "strip.png").is_file() and (tmp_path / "steps" / "5_block5" / "final.png").is_file()
