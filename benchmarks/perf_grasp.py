@@ -26,7 +26,8 @@ from pathlib import Path
 
 import torch
 
-from jointpnp_cli.config import REPO_ROOT, GraspModelConfig
+from jointpnp_cli.config import GraspModelConfig
+from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.grasp.model import CheckpointError, GraspModel, load_checkpoint, save_checkpoint
 
 

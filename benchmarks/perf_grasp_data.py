@@ -19,7 +19,7 @@ from dataclasses import replace
 from multiprocessing import get_context
 from pathlib import Path
 
-from jointpnp_cli.config import Config
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.grasp.data import Unit, _init_worker, _work, run_unit
 from jointpnp_cli.grasp.splits import object_splits
 

@@ -26,10 +26,14 @@ from pathlib import Path
 
 import numpy as np
 
-import jointpnp_cli.sim.bullet  # noqa: F401  (silences PyBullet's banner)
-from jointpnp_cli.config import REPO_ROOT, Config, compose
-from jointpnp_cli.perception import sense
-from jointpnp_cli.planning.plan import PickPlacePlan, plan_observed, torch_threads
+import jointpnp_cli.scene.bullet  # noqa: F401  (silences PyBullet's banner)
+from jointpnp_cli.config.compose import compose
+from jointpnp_cli.config.device import torch_threads
+from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.perception.sense import sense
+from jointpnp_cli.planning.plan import plan_observed
+from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.scene.spec import SceneSpec, load_scene
 from jointpnp_cli.sim.world import World
 

@@ -38,8 +38,8 @@ import torch
 from scipy import ndimage
 
 from jointpnp_cli.config import SDFConfig
-from jointpnp_cli.scene_sdf import SceneSDF, TablePlane
-from jointpnp_cli.sdf import SDFGrid, build_object_sdf, query
+from jointpnp_cli.mapping.scene_sdf import SceneSDF, TablePlane
+from jointpnp_cli.mapping.sdf_grid import SDFGrid, build_object_sdf, query
 
 REPO = Path(__file__).resolve().parents[1]
 SCENE = REPO / "scenes" / "unreachable_target" / "unreachable_target_029.yaml"
@@ -54,8 +54,8 @@ Cloud = tuple[np.ndarray, np.ndarray]  # (points (N, 3) world, pose (4, 4) world
 
 def sensed_clouds(path: Path) -> tuple[list[Cloud], TablePlane]:
     """Per-object clouds and frames of the place table's objects, from the simulated cameras."""
-    from jointpnp_cli.config import Config
-    from jointpnp_cli.perception import object_frame, sense
+    from jointpnp_cli.config.schema.root import Config
+    from jointpnp_cli.perception.sense import object_frame, sense
     from jointpnp_cli.scene.spec import load_scene
     from jointpnp_cli.sim.world import World
 

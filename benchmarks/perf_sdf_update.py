@@ -27,12 +27,12 @@ from pathlib import Path
 
 import numpy as np
 
-from jointpnp_cli.config import compose
+from jointpnp_cli.config.compose import compose
 from jointpnp_cli.geometry import Pose, yaw_quat
-from jointpnp_cli.perception import sense
+from jointpnp_cli.mapping.scene_model import SceneModel, agreement
+from jointpnp_cli.mapping.scene_sdf import observed_scene_sdf
+from jointpnp_cli.perception.sense import sense
 from jointpnp_cli.scene.spec import load_scene
-from jointpnp_cli.scene_model import SceneModel, agreement
-from jointpnp_cli.scene_sdf import observed_scene_sdf
 from jointpnp_cli.sim.world import World
 
 REPO = Path(__file__).resolve().parents[1]

@@ -29,7 +29,7 @@ import time
 import numpy as np
 import torch
 
-from jointpnp_cli.config import SolverConfig
+from jointpnp_cli.config.schema.planning import SolverConfig
 from jointpnp_cli.planning.solver import FunctionProblem, SolveResult, solve_each
 
 LINK, N = 0.1, 15

@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from jointpnp_cli.records import TrialRecord
+from jointpnp_cli.trial.record import TrialRecord
 
 
 def fake_successes(seed: int, method: str) -> tuple[bool, bool]:
@@ -52,7 +52,7 @@ def _behave(mode: str, extra: dict[str, Any]) -> None:
 def run_trial(
     scene: Any, method: str, cfg: Any, seed: int, out_dir: Path | None = None, suite: str = "", repeat: int = 0
 ) -> TrialRecord:
-    """The fake trial (signature of ``jointpnp_cli.pipeline.run_trial``)."""
+    """The fake trial (signature of ``jointpnp_cli.trial.run.run_trial``)."""
     extra = dict(scene.extra)
     mode = str(extra.get("fake", "ok"))
     if out_dir is not None:

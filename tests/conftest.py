@@ -9,7 +9,7 @@ from collections.abc import Iterator
 import pytest
 import torch
 
-from jointpnp_cli.kinematics import ArmKinematics
+from jointpnp_cli.robot.kinematics import ArmKinematics
 
 
 @pytest.fixture(scope="session", autouse=True)

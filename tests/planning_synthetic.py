@@ -8,15 +8,16 @@ import math
 import numpy as np
 import torch
 
-from jointpnp_cli.config import GraspModelConfig, PlanningConfig
+from jointpnp_cli.config import GraspModelConfig
+from jointpnp_cli.config.schema.planning import PlanningConfig
 from jointpnp_cli.grasp.model import GraspModel
-from jointpnp_cli.hand_geometry import HandGeometry, make_hand_geometry
-from jointpnp_cli.kinematics import ArmKinematics
+from jointpnp_cli.mapping.scene_sdf import TablePlane
 from jointpnp_cli.planning.costs import PlacementTask
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.problem import PlanScene
 from jointpnp_cli.planning.smooth import softmin
-from jointpnp_cli.scene_sdf import TablePlane
+from jointpnp_cli.robot.hand_geometry import HandGeometry, make_hand_geometry
+from jointpnp_cli.robot.kinematics import ArmKinematics
 
 F64 = torch.float64
 DIMS = (0.06, 0.09, 0.2)

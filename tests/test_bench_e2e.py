@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from jointpnp_cli.cli import app
-from jointpnp_cli.records import COLUMNS
+from jointpnp_cli.cli.app import app
+from jointpnp_cli.trial.record import COLUMNS
 
 runner = CliRunner()
 SMALL = ["sim.render.width=320", "sim.render.height=240"]

@@ -15,8 +15,9 @@ import pytest
 from matplotlib.image import imsave
 from rich.console import Console
 
+from jointpnp_cli.bench.aggregate import summarize
 from jointpnp_cli.bench.command import report
-from jointpnp_cli.bench.report import summarize, write_report
+from jointpnp_cli.bench.report import write_report
 from jointpnp_cli.bench.stats import wilson_interval
 from jointpnp_cli.bench.trials_csv import read_trials
 from jointpnp_cli.errors import InputError

@@ -21,8 +21,10 @@ from jointpnp_cli.bench.runner import dask_client, run_grid, trial_grid, trial_s
 from jointpnp_cli.bench.scenes import suite_scenes
 from jointpnp_cli.bench.trials_csv import read_trials
 from jointpnp_cli.bench.worker import TrialTask, run_task
-from jointpnp_cli.cli import app
-from jointpnp_cli.config import REPO_ROOT, Config, compose
+from jointpnp_cli.cli.app import app
+from jointpnp_cli.config.compose import compose
+from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.scene.spec import SceneSpec, load_scene
 
 FAKE = "bench_fake_trial:run_trial"

@@ -11,7 +11,8 @@ import pybullet
 import pytest
 from pybullet_utils.bullet_client import BulletClient
 
-from jointpnp_cli.config import CameraConfig, Config
+from jointpnp_cli.config import CameraConfig
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.scene.spec import CameraSpec, ObjectSpec, SceneSpec, TableSpec, TaskSpec
 from jointpnp_cli.sim.camera import (
     EGL_OFFSET,

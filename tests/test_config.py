@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from jointpnp_cli.config import Config, compose, to_yaml
+from jointpnp_cli.config.compose import compose, to_yaml
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError
 
 

@@ -18,16 +18,17 @@ import pytest
 import torch
 from scipy.spatial.transform import Rotation, Slerp
 
-from jointpnp_cli.config import REPO_ROOT, Config
+from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.execution.execute import StepHook, StepInfo, execute
+from jointpnp_cli.execution.outcome import Outcome, judge, outside_distance, tilt_from
+from jointpnp_cli.execution.record import Execution
+from jointpnp_cli.execution.timing import sample_segment, segment_duration
 from jointpnp_cli.geometry import Pose
-from jointpnp_cli.kinematics import ArmKinematics
+from jointpnp_cli.motion.trajectory import PickPlaceMotion, Segment
+from jointpnp_cli.robot.kinematics import ArmKinematics
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, load_scene
-from jointpnp_cli.sim.execute import StepHook, StepInfo, execute
-from jointpnp_cli.sim.execution_record import Execution
 from jointpnp_cli.sim.hand import HandState
-from jointpnp_cli.sim.outcome import Outcome, judge, outside_distance, tilt_from
-from jointpnp_cli.sim.timing import sample_segment, segment_duration
-from jointpnp_cli.sim.trajectory import PickPlaceMotion, Segment
 from jointpnp_cli.sim.world import World
 
 QUICKSTART = REPO_ROOT / "scenes" / "examples" / "quickstart.yaml"

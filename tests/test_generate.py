@@ -8,7 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from jointpnp_cli.config import REPO_ROOT, Config, compose
+from jointpnp_cli.config.compose import compose
+from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.scene.generate import (
     SUITES,

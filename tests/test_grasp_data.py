@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from jointpnp_cli.config import Config, GraspDataConfig
+from jointpnp_cli.config import GraspDataConfig
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose, quat_to_matrix
 from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.grasp.data import Unit, generate, load_dataset, shard_path, unit_rng

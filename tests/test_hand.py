@@ -10,9 +10,10 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from jointpnp_cli.config import Config, PhysicsConfig
+from jointpnp_cli.config import PhysicsConfig
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose
-from jointpnp_cli.robot import DISTAL_LINKS, PROXIMAL_LINKS
+from jointpnp_cli.robot.iiwa7_reflex import DISTAL_LINKS, PROXIMAL_LINKS
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec, TargetSpec, TaskSpec
 from jointpnp_cli.sim.hand import FloatingHand, min_jerk, straight_line
 from jointpnp_cli.sim.world import World

@@ -9,8 +9,8 @@ import pybullet as pb
 import pytest
 import torch
 
-from jointpnp_cli import robot
-from jointpnp_cli.hand_geometry import (
+from jointpnp_cli.robot import iiwa7_reflex as robot
+from jointpnp_cli.robot.hand_geometry import (
     FINGER_LENGTH,
     OBJECT,
     PALM,

@@ -10,8 +10,6 @@ import pytest
 import torch
 from planning_synthetic import DIMS, F64, make_hand, make_scene, make_scorer, planning_config, side_grasp_q
 
-from jointpnp_cli.hand_geometry import hand_points
-from jointpnp_cli.kinematics import ArmKinematics
 from jointpnp_cli.planning.costs import task_cost
 from jointpnp_cli.planning.init import (
     LAYER_HEIGHT,
@@ -26,6 +24,8 @@ from jointpnp_cli.planning.init import (
     wrist_reachable,
 )
 from jointpnp_cli.planning.problem import invert, transform_points_t
+from jointpnp_cli.robot.hand_geometry import hand_points
+from jointpnp_cli.robot.kinematics import ArmKinematics
 
 
 def test_fft_correlation_equals_direct_correlation() -> None:

@@ -12,8 +12,8 @@ import torch
 from pybullet_utils.bullet_client import BulletClient
 from scipy.spatial.transform import Rotation
 
-from jointpnp_cli import robot
-from jointpnp_cli.kinematics import ArmKinematics, pose_error, rotation_log
+from jointpnp_cli.robot import iiwa7_reflex as robot
+from jointpnp_cli.robot.kinematics import ArmKinematics, pose_error, rotation_log
 
 F64 = torch.float64
 

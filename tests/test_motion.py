@@ -1,4 +1,4 @@
-"""Motion planning (``jointpnp_cli.motion``, ``jointpnp_cli.motion_checker``): the perceived-world checker, free
+"""Motion planning (``jointpnp_cli.motion.pick_place``, ``jointpnp_cli.motion.checker``): the perceived-world checker, free
 OMPL paths re-checked densely by independent code, typed failures within the time budget, the orientation-held
 transfer, straight segments and the carried object (the whole pick and place: ``test_motion_pick_place.py``)."""
 
@@ -14,14 +14,14 @@ import numpy as np
 import pytest
 import torch
 
-from jointpnp_cli import robot
-from jointpnp_cli.kinematics import ArmKinematics
-from jointpnp_cli.motion import MotionError, MotionPlanner, tilt
-from jointpnp_cli.motion_checker import STRICT, Allowance, MotionChecker
-from jointpnp_cli.perceived_world import object_hull
+from jointpnp_cli.config.schema.motion import MotionConfig
+from jointpnp_cli.motion.checker import STRICT, Allowance, MotionChecker
+from jointpnp_cli.motion.perceived_world import object_hull
+from jointpnp_cli.motion.pick_place import MotionError, MotionPlanner, tilt
+from jointpnp_cli.robot import iiwa7_reflex as robot
+from jointpnp_cli.robot.kinematics import ArmKinematics
+from jointpnp_cli.scene.bullet import connect, pybullet
 from jointpnp_cli.scene.spec import TableSpec
-from jointpnp_cli.schemas.motion import MotionConfig
-from jointpnp_cli.sim.bullet import connect, pybullet
 
 pytestmark = pytest.mark.sim
 QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"

@@ -11,12 +11,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from jointpnp_cli.config import compose
-from jointpnp_cli.motion import MotionFailure, plan_pick_place
-from jointpnp_cli.perception import sense
-from jointpnp_cli.planning.plan import plan_scene
+from jointpnp_cli.config.compose import compose
+from jointpnp_cli.motion.pick_place import MotionFailure, plan_pick_place
+from jointpnp_cli.motion.trajectory import PickPlaceMotion
+from jointpnp_cli.perception.sense import sense
 from jointpnp_cli.scene.spec import load_scene
-from jointpnp_cli.sim.trajectory import PickPlaceMotion
+from jointpnp_cli.trial.plan_only import plan_scene
 
 pytestmark = pytest.mark.sim
 QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"

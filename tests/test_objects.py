@@ -11,7 +11,8 @@ import pytest
 import trimesh
 from pybullet_utils.bullet_client import BulletClient
 
-from jointpnp_cli.config import PhysicsConfig, compose
+from jointpnp_cli.config import PhysicsConfig
+from jointpnp_cli.config.compose import compose
 from jointpnp_cli.geometry import tilt_angle
 from jointpnp_cli.scene.library import BUILTINS, MAX_PARTS, NOMINAL_EXTENTS, SUITE_RANDOM_URDFS
 from jointpnp_cli.scene.objects import check_model, model_mesh, resolve_model, spawn_object

@@ -10,9 +10,10 @@ import pytest
 import trimesh
 from scipy.spatial import cKDTree
 
-from jointpnp_cli.config import Config, PerceptionConfig
+from jointpnp_cli.config import PerceptionConfig
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose, yaw_quat
-from jointpnp_cli.perception import (
+from jointpnp_cli.perception.sense import (
     ObjectFrame,
     Observation,
     PointCloud,

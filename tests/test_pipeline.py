@@ -10,11 +10,11 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from jointpnp_cli.cli import app
-from jointpnp_cli.config import compose
-from jointpnp_cli.pipeline import trial
-from jointpnp_cli.records import COLUMNS
+from jointpnp_cli.cli.app import app
+from jointpnp_cli.config.compose import compose
 from jointpnp_cli.scene.spec import load_scene
+from jointpnp_cli.trial.record import COLUMNS
+from jointpnp_cli.trial.run import trial
 
 QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"
 SMALL = ["sim.render.width=320", "sim.render.height=240"]

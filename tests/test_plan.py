@@ -20,13 +20,14 @@ from grasp_synthetic import box_voxels
 from scipy.spatial.transform import Rotation
 from typer.testing import CliRunner
 
-from jointpnp_cli import robot
-from jointpnp_cli.cli import app
-from jointpnp_cli.config import GraspDataConfig, GraspModelConfig, GraspTrainConfig, compose
+from jointpnp_cli.cli.app import app
+from jointpnp_cli.config import GraspDataConfig, GraspModelConfig, GraspTrainConfig
+from jointpnp_cli.config.compose import compose
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.grasp.model import save_checkpoint
 from jointpnp_cli.grasp.sampler import sample_grasps
 from jointpnp_cli.grasp.train import ViewData, fit_model
+from jointpnp_cli.robot import iiwa7_reflex as robot
 from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.sim.world import World
 

@@ -24,7 +24,6 @@ from scipy.spatial.transform import Rotation
 
 from jointpnp_cli.geometry import euler_to_matrix_t
 from jointpnp_cli.grasp.config_space import GraspConfig
-from jointpnp_cli.kinematics import ArmKinematics
 from jointpnp_cli.planning.problem import (
     N_X,
     PickPlaceProblem,
@@ -35,6 +34,7 @@ from jointpnp_cli.planning.problem import (
     matrix_to_rpy,
     object_at_place,
 )
+from jointpnp_cli.robot.kinematics import ArmKinematics
 
 
 @pytest.fixture(scope="module")

@@ -10,7 +10,7 @@ import pybullet
 import pytest
 from pybullet_utils.bullet_client import BulletClient
 
-from jointpnp_cli import robot
+from jointpnp_cli.robot import iiwa7_reflex as robot
 
 FLAGS = pybullet.URDF_USE_INERTIA_FROM_FILE
 
@@ -40,8 +40,8 @@ def _rot(c: BulletClient, body: int, link: int) -> np.ndarray:
 
 
 def test_committed_urdfs_equal_generated() -> None:
-    assert robot.ARM_URDF.read_text() == robot.arm_urdf(), "run `python -m jointpnp_cli.robot`"
-    assert robot.HAND_URDF.read_text() == robot.hand_urdf(), "run `python -m jointpnp_cli.robot`"
+    assert robot.ARM_URDF.read_text() == robot.arm_urdf(), "run `python -m jointpnp_cli.robot.iiwa7_reflex`"
+    assert robot.HAND_URDF.read_text() == robot.hand_urdf(), "run `python -m jointpnp_cli.robot.iiwa7_reflex`"
 
 
 def test_arm_constants() -> None:

@@ -9,10 +9,12 @@ import numpy as np
 import pytest
 import torch
 
-from jointpnp_cli.config import Config, SDFConfig, check
-from jointpnp_cli.scene_sdf import SceneSDF, TablePlane, soft_min
-from jointpnp_cli.sdf import SDFGrid, build_object_sdf, close_occupancy, query
-from jointpnp_cli.sdf_distance import brushfire_sq_distance, edt_distance
+from jointpnp_cli.config import SDFConfig
+from jointpnp_cli.config.check import check
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.mapping.distance import brushfire_sq_distance, edt_distance
+from jointpnp_cli.mapping.scene_sdf import SceneSDF, TablePlane, soft_min
+from jointpnp_cli.mapping.sdf_grid import SDFGrid, build_object_sdf, close_occupancy, query
 
 H = 0.004  # the default voxel
 CFG = SDFConfig(device="cpu")
@@ -328,7 +330,7 @@ def test_grid_moves_between_devices_and_reports_its_size() -> None:
 def test_slice_picture_is_written(tmp_path: object) -> None:
     from pathlib import Path
 
-    from jointpnp_cli.sdf_viz import save_sdf_slice_png
+    from jointpnp_cli.viz.sdf import save_sdf_slice_png
 
     scene, _ = _scene_of_two()
     hand = torch.tensor([[0.6, 0.0, 0.05], [0.5, 0.0, 0.05]])
@@ -337,7 +339,7 @@ def test_slice_picture_is_written(tmp_path: object) -> None:
 
 
 def test_scene_from_clouds_extrudes_each_object_to_the_table_under_it() -> None:
-    from jointpnp_cli.scene_sdf import build_scene_sdf
+    from jointpnp_cli.mapping.scene_sdf import build_scene_sdf
 
     box = box_cloud(np.array([0.03, 0.03, 0.05]))
     tables = [TablePlane((0.5, 0.0), (0.4, 0.4), 0.0), TablePlane((0.5, 1.0), (0.4, 0.4), 0.2)]

@@ -13,16 +13,16 @@ import pytest
 from typer.testing import CliRunner
 
 from jointpnp_cli.bench.runner import trial_seed
-from jointpnp_cli.cli import app
-from jointpnp_cli.config import compose
+from jointpnp_cli.cli.app import app
+from jointpnp_cli.config.compose import compose
 from jointpnp_cli.geometry import Pose, yaw_quat
-from jointpnp_cli.perception import object_frame, sense
-from jointpnp_cli.records import TrialRecord
+from jointpnp_cli.mapping.scene_model import SceneModel, agreement, box_points, field_values
+from jointpnp_cli.mapping.scene_sdf import SceneSDF, TablePlane, build_scene_sdf
+from jointpnp_cli.perception.sense import object_frame, sense
 from jointpnp_cli.scene.spec import load_scene
-from jointpnp_cli.scene_model import SceneModel, agreement, box_points, field_values
-from jointpnp_cli.scene_sdf import SceneSDF, TablePlane, build_scene_sdf
-from jointpnp_cli.sequence import sequence_record
 from jointpnp_cli.sim.world import World
+from jointpnp_cli.trial.record import TrialRecord
+from jointpnp_cli.trial.sequence import sequence_record
 
 REPO = Path(__file__).resolve().parents[1]
 INLINE = REPO / "scenes" / "inline" / "inline_000.yaml"

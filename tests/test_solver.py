@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 import torch
 
-from jointpnp_cli.config import SolverConfig, compose
+from jointpnp_cli.config.compose import compose
+from jointpnp_cli.config.schema.planning import SolverConfig
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.planning.lockstep import Lockstep
 from jointpnp_cli.planning.solver import (

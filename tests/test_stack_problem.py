@@ -11,11 +11,11 @@ import torch
 from planning_synthetic import DIMS, F64, make_hand, make_scene, make_scorer, planning_config, side_grasp_q
 
 from jointpnp_cli.geometry import euler_to_matrix_t
-from jointpnp_cli.kinematics import ArmKinematics
+from jointpnp_cli.mapping.scene_sdf import TablePlane
 from jointpnp_cli.planning.costs import PlacementTask, task_cost
 from jointpnp_cli.planning.init_stack import stack_candidates
 from jointpnp_cli.planning.problem import PickPlaceProblem, PlanScene, resting_height
-from jointpnp_cli.scene_sdf import TablePlane
+from jointpnp_cli.robot.kinematics import ArmKinematics
 
 SUPPORT_XY, SUPPORT_TOP, TOL = (0.55, 0.40), 0.06, 0.01
 

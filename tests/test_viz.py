@@ -9,11 +9,11 @@ import matplotlib.image
 import numpy as np
 import pytest
 
-from jointpnp_cli.config import Config
-from jointpnp_cli.perception import Observation, sense
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.perception.sense import Observation, sense
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec, TargetSpec, TaskSpec
 from jointpnp_cli.sim.world import World
-from jointpnp_cli.viz import render_camera, render_scene, save_frames_png, save_voxels_png, visible_pixels
+from jointpnp_cli.viz.scene import render_camera, render_scene, save_frames_png, save_voxels_png, visible_pixels
 
 pytestmark = pytest.mark.sim
 

@@ -30,8 +30,10 @@ from jointpnp_cli.bench.manifest import (
 from jointpnp_cli.bench.runner import dask_client, run_grid, trial_grid
 from jointpnp_cli.bench.scenes import PAPER_SUITES, load_run_scenes, save_run_scenes, suite_scenes
 from jointpnp_cli.bench.worker import DEFAULT_TRIAL_FN, resolve
-from jointpnp_cli.config import PLANNING_METHODS, Config, compose, to_config, to_yaml
+from jointpnp_cli.config.compose import compose, to_config, to_yaml
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError
+from jointpnp_cli.planning.methods.registry import METHOD_NAMES
 from jointpnp_cli.scene.spec import SceneSpec
 
 DEFAULT_TIMEOUT_S = 900.0
@@ -80,7 +82,7 @@ def spec_from_args(args: BenchmarkArgs) -> BenchmarkSpec:
         raise InputError.single("--timeout", "timeout", "seconds ≥ 0 (0: no limit)", str(timeout))
     return BenchmarkSpec(
         suites=_names(args.suite, PAPER_SUITES, SUITES, "--suite"),
-        methods=_names(args.method, PLANNING_METHODS, PLANNING_METHODS, "--method"),
+        methods=_names(args.method, METHOD_NAMES, METHOD_NAMES, "--method"),
         n_scenes=args.n_scenes,
         repeats=args.repeats or 1,
         timeout_s=timeout or None,
@@ -148,7 +150,7 @@ def _same(given: Any, kept: Any, option: str) -> None:
 
 
 def _load_config(run_dir: Path) -> Config:
-    from jointpnp_cli.config import Config as Schema
+    from jointpnp_cli.config.schema.root import Config as Schema
 
     path = run_dir / CONFIG
     try:

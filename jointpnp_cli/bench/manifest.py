@@ -17,7 +17,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from jointpnp_cli.config import REPO_ROOT
+from jointpnp_cli.config.paths import REPO_ROOT
 
 MANIFEST = "manifest.json"
 CONFIG = "config.yaml"

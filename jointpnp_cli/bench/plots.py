@@ -22,9 +22,9 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
+from jointpnp_cli.bench.aggregate import MethodSummary, by_suite_method, ordered, sequence_suites
 from jointpnp_cli.bench.paper import PAPER
-from jointpnp_cli.bench.report import MethodSummary, by_suite_method, ordered, sequence_suites
-from jointpnp_cli.records import TrialRecord
+from jointpnp_cli.trial.record import TrialRecord
 
 COLOURS = {"joint": "#1f77b4", "sequential": "#ff7f0e", "sampling": "#2ca02c"}
 OK, BAD, MISSING = "#2ca02c", "#d62728", "#bbbbbb"

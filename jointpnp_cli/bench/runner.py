@@ -28,9 +28,9 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from jointpnp_cli.bench.trials_csv import Key, TrialWriter, read_trials
 from jointpnp_cli.bench.worker import TrialTask, failure_record, run_task
-from jointpnp_cli.config import Config
-from jointpnp_cli.records import TrialRecord
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.scene.spec import SceneSpec
+from jointpnp_cli.trial.record import TrialRecord
 
 # A LocalCluster that can run a trial per child process and turns a dead worker straight into an error:
 #  - daemon False: workers may start child processes (the forkserver of bench.worker);

@@ -11,7 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from jointpnp_cli.config import REPO_ROOT, Config
+from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.scene.spec import SceneSpec, load_scene, save_scene
 

@@ -8,8 +8,8 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
+from jointpnp_cli.bench.aggregate import MethodSummary, PairedRow, StepSummary, ordered, sequence_suites
 from jointpnp_cli.bench.paper import PAPER, PaperMethod, PaperSuite
-from jointpnp_cli.bench.report import MethodSummary, PairedRow, StepSummary, ordered, sequence_suites
 from jointpnp_cli.bench.stats import Spread, wilson_interval
 from jointpnp_cli.bench.trials_csv import TrialTable
 

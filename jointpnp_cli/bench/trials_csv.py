@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
-from jointpnp_cli.records import COLUMNS, TrialRecord
+from jointpnp_cli.trial.record import COLUMNS, TrialRecord
 
 Key = tuple[str, str, str, int]
 
@@ -39,7 +39,7 @@ def _drop_torn_line(path: Path) -> bool:
 class TrialWriter:
     """Appends :class:`TrialRecord` rows to a CSV file, one durable line per call.
 
-    A new (or empty) file gets the :data:`~jointpnp_cli.records.COLUMNS` header. An existing file keeps its own
+    A new (or empty) file gets the :data:`~jointpnp_cli.trial.record.COLUMNS` header. An existing file keeps its own
     header: columns it lacks are not written, columns it has that the record lacks stay empty.
     """
 

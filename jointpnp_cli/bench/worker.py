@@ -31,13 +31,13 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
-from jointpnp_cli.records import TrialRecord
+from jointpnp_cli.trial.record import TrialRecord
 
 if TYPE_CHECKING:
-    from jointpnp_cli.config import Config
+    from jointpnp_cli.config.schema.root import Config
     from jointpnp_cli.scene.spec import SceneSpec
 
-DEFAULT_TRIAL_FN = "jointpnp_cli.pipeline:run_trial"
+DEFAULT_TRIAL_FN = "jointpnp_cli.trial.run:run_trial"
 THREAD_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 PRELOAD = ("jointpnp_cli.bench.worker", "jointpnp_cli.config", "jointpnp_cli.scene.spec")  # what unpickles a task
 WORKER_PID_ENV = "PNP_BENCH_WORKER_PID"

@@ -24,7 +24,7 @@ import torch
 from rich.progress import Progress
 from scipy.stats import binomtest
 
-from jointpnp_cli.config import Config
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.grasp.data import data_root, unit_rng
 from jointpnp_cli.grasp.inference import infer_grasps

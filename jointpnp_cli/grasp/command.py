@@ -21,7 +21,10 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from rich.table import Table
 
-from jointpnp_cli.config import REPO_ROOT, Config, compose, torch_device
+from jointpnp_cli.config.compose import compose
+from jointpnp_cli.config.device import torch_device
+from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.grasp.check import physics_check
 from jointpnp_cli.grasp.data import GraspDataset, Unit, data_root, generate, is_done, load_dataset, run_unit
@@ -255,7 +258,7 @@ def write_outputs(
 
 def _relative(path: Path) -> str:
     """``path`` relative to the repository when it lies inside it (no machine paths in committed metadata)."""
-    from jointpnp_cli.config import REPO_ROOT
+    from jointpnp_cli.config.paths import REPO_ROOT
 
     try:
         return str(path.resolve().relative_to(REPO_ROOT))

@@ -40,7 +40,8 @@ from typing import Any
 
 import numpy as np
 
-from jointpnp_cli.config import REPO_ROOT, Config
+from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.grasp.sampler import sample_for_frame
 from jointpnp_cli.grasp.splits import SPLITS, grasp_object, object_slug, object_splits
 from jointpnp_cli.grasp.trial import GraspBench, build_bench, run_trial
@@ -344,7 +345,7 @@ def load_dataset(directory: str | Path, split: str | None = None) -> GraspDatase
 
 def main(argv: Sequence[str] | None = None) -> None:
     """``python -m jointpnp_cli.grasp.data [hydra overrides]``: generate (or resume) every split, print a summary."""
-    from jointpnp_cli.config import compose
+    from jointpnp_cli.config.compose import compose
 
     cfg = compose(list(sys.argv[1:] if argv is None else argv))
     summary = generate(cfg, progress=True)

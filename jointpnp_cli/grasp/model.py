@@ -1,6 +1,6 @@
 """The learned grasp model (DESIGN §6, paper §IV-B): a voxel 3-D CNN classifier F and an MDN prior.
 
-Inputs: the object's 32³ binary voxel grid and its box dims (dx, dy, dz) m (:class:`~jointpnp_cli.perception.
+Inputs: the object's 32³ binary voxel grid and its box dims (dx, dy, dz) m (:class:`~jointpnp_cli.perception.sense.
 VoxelGrid`), and 7-D grasps ``[x, y, z, roll, pitch, yaw, preshape]`` (palm pose in the object frame, m and
 rad, fixed-axis XYZ Euler; preshape rad in [0, π/2]). The voxel encoding is computed once per object view
 (:meth:`GraspModel.condition`) and reused for any number of grasps; every output is differentiable w.r.t. the
@@ -30,7 +30,10 @@ from typing import Any
 import torch
 from torch import Tensor, nn
 
-from jointpnp_cli.config import REPO_ROOT, Config, GraspModelConfig, torch_device
+from jointpnp_cli.config import GraspModelConfig
+from jointpnp_cli.config.device import torch_device
+from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError, Problem
 from jointpnp_cli.geometry import euler_to_matrix_t
 from jointpnp_cli.grasp.config_space import GRASP_DIM

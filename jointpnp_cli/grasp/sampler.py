@@ -27,11 +27,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from jointpnp_cli import robot
 from jointpnp_cli.config import GraspDataConfig
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.grasp.config_space import PRESHAPE_MAX, GraspConfig
-from jointpnp_cli.perception import ObjectFrame
+from jointpnp_cli.perception.sense import ObjectFrame
+from jointpnp_cli.robot import iiwa7_reflex as robot
 
 # Grasp centre (between thumb and fingers, on the palm surface) along palm z from the palm origin (m), at the
 # power (0), tripod (π/3) and pinch (π/2) preshapes (grasp-physics.md §1.1 minus the palm's 0.015 offset).

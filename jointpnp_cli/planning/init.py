@@ -24,14 +24,14 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from jointpnp_cli.config import PlanningConfig
+from jointpnp_cli.config.schema.planning import PlanningConfig
 from jointpnp_cli.geometry import euler_to_matrix_t, transform_points_t
-from jointpnp_cli.hand_geometry import HandGeometry, hand_points
-from jointpnp_cli.kinematics import ArmKinematics
 from jointpnp_cli.planning.costs import task_cost
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.problem import PlanScene, grasp_vector, invert
-from jointpnp_cli.robot import ARM_JOINT_Z
+from jointpnp_cli.robot.hand_geometry import HandGeometry, hand_points
+from jointpnp_cli.robot.iiwa7_reflex import ARM_JOINT_Z
+from jointpnp_cli.robot.kinematics import ArmKinematics
 
 SHOULDER = (0.0, 0.0, ARM_JOINT_Z[1])  # joint 2; the wrist centre (joint 6) stays 0.4 … 0.8 m from it
 WRIST_SPAN = (0.4, 0.8)

@@ -13,12 +13,12 @@ import math
 import torch
 from torch import Tensor
 
-from jointpnp_cli.config import PlanningConfig
+from jointpnp_cli.config.schema.planning import PlanningConfig
 from jointpnp_cli.geometry import euler_to_matrix_t
-from jointpnp_cli.hand_geometry import HandGeometry
 from jointpnp_cli.planning.costs import task_cost
 from jointpnp_cli.planning.init import PlaceCandidates, wrist_reachable
 from jointpnp_cli.planning.problem import PlanScene
+from jointpnp_cli.robot.hand_geometry import HandGeometry
 
 FACES = ((0.0, 0.0), (math.pi, 0.0), (math.pi / 2, 0.0), (-math.pi / 2, 0.0), (0.0, math.pi / 2), (0.0, -math.pi / 2))
 """(roll, pitch) that put each of the box's six faces down (stack placements, SE(3))."""

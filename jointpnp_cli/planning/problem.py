@@ -34,15 +34,15 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from jointpnp_cli.config import PlanningConfig
+from jointpnp_cli.config.schema.planning import PlanningConfig
 from jointpnp_cli.geometry import transform_points_t
-from jointpnp_cli.hand_geometry import FINGER_1, PALM, HandGeometry, hand_labels, hand_points
-from jointpnp_cli.kinematics import ArmKinematics
+from jointpnp_cli.mapping.scene_sdf import TablePlane
 from jointpnp_cli.planning.costs import PlacementTask, task_cost
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.smooth import softmin
-from jointpnp_cli.robot import ARM_LOWER, ARM_UPPER, PRESHAPE_RANGE
-from jointpnp_cli.scene_sdf import TablePlane
+from jointpnp_cli.robot.hand_geometry import FINGER_1, PALM, HandGeometry, hand_labels, hand_points
+from jointpnp_cli.robot.iiwa7_reflex import ARM_LOWER, ARM_UPPER, PRESHAPE_RANGE
+from jointpnp_cli.robot.kinematics import ArmKinematics
 
 Terms = dict[str, Tensor]
 N_ARM, N_X = 7, 15
@@ -64,7 +64,7 @@ class Field(Protocol):
 
 class TablesField:
     """The union of table tops as one :class:`Field`: per table the signed distance of the prism under its top
-    (as :class:`~jointpnp_cli.scene_sdf.TablePlane`), all tables in one batched expression; the union is the min
+    (as :class:`~jointpnp_cli.mapping.scene_sdf.TablePlane`), all tables in one batched expression; the union is the min
     (or the soft-min with a temperature). The returned gradient is zeros (autograd gives the true one)."""
 
     def __init__(self, tables: Sequence[TablePlane], like: Tensor) -> None:

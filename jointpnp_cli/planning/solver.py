@@ -32,7 +32,7 @@ import numpy as np
 import torch
 from scipy.optimize import Bounds, minimize
 
-from jointpnp_cli.config import SolverConfig
+from jointpnp_cli.config.schema.planning import SolverConfig
 from jointpnp_cli.planning.lockstep import Lockstep
 
 Terms = dict[str, torch.Tensor]

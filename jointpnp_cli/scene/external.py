@@ -17,8 +17,8 @@ import pybullet_data
 import trimesh
 
 from jointpnp_cli.geometry import Pose
+from jointpnp_cli.scene.bullet import connect, pybullet, quiet_c_output
 from jointpnp_cli.scene.library import Part
-from jointpnp_cli.sim.bullet import connect, pybullet, quiet_c_output
 
 PYBULLET_DATA = Path(pybullet_data.getDataPath())
 MESH_SUFFIXES = (".obj", ".stl")

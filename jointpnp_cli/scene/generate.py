@@ -21,13 +21,13 @@ from typing import Any
 
 import numpy as np
 
-from jointpnp_cli.config import Config
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError
-from jointpnp_cli.scene.check import check_scene_physics
 from jointpnp_cli.scene.layout import Placed, in_band, next_to, place, within
 from jointpnp_cli.scene.library import SUITE_RANDOM_URDFS
 from jointpnp_cli.scene.objects import resolve_model
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec, TargetSpec, TaskSpec, save_scene
+from jointpnp_cli.sim.check import check_scene_physics
 
 __all__ = [
     "SUITES",
@@ -120,7 +120,8 @@ def write_committed(root: str | Path | None = None, cfg: Config | None = None) -
 
         python -c "from jointpnp_cli.scene.generate import write_committed; write_committed()"
     """
-    from jointpnp_cli.config import REPO_ROOT, compose
+    from jointpnp_cli.config.compose import compose
+    from jointpnp_cli.config.paths import REPO_ROOT
 
     cfg = cfg or compose()
     folder = Path(root) if root is not None else REPO_ROOT / "scenes"

@@ -30,8 +30,8 @@ import numpy as np
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.geometry import quat_to_matrix, yaw_quat
 from jointpnp_cli.scene import external
-from jointpnp_cli.scene.bodies import apply_dynamics, model_mesh, part_mesh, spawn_object
 from jointpnp_cli.scene.library import BUILTINS, MAX_PARTS, Part, Vec3
+from jointpnp_cli.sim.bodies import apply_dynamics, model_mesh, part_mesh, spawn_object
 
 __all__ = [
     "BUILTINS",

@@ -32,8 +32,9 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from jointpnp_cli.config import CameraConfig, Config
-from jointpnp_cli.sim.bullet import pybullet
+from jointpnp_cli.config import CameraConfig
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.scene.bullet import pybullet
 
 if TYPE_CHECKING:
     from jointpnp_cli.scene.spec import CameraSpec, SceneSpec, TableSpec

@@ -32,10 +32,10 @@ from typing import Any
 import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
-from jointpnp_cli import robot
 from jointpnp_cli.config import PhysicsConfig
 from jointpnp_cli.geometry import Pose, quat_from_euler, quat_to_matrix
-from jointpnp_cli.sim.bullet import pybullet
+from jointpnp_cli.robot import iiwa7_reflex as robot
+from jointpnp_cli.scene.bullet import pybullet
 
 StepHook = Callable[[], None]
 

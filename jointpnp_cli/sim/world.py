@@ -13,11 +13,12 @@ from typing import Any
 
 import numpy as np
 
-from jointpnp_cli.config import Config, PhysicsConfig
+from jointpnp_cli.config import PhysicsConfig
+from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose
+from jointpnp_cli.scene.bullet import BulletClient, connect, pybullet
 from jointpnp_cli.scene.objects import resolve_model, spawn_object
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec
-from jointpnp_cli.sim.bullet import BulletClient, connect, pybullet
 
 FLOOR_Z = -0.75  # m: the floor under the tables; an object below the table tops has fallen
 TABLE_RGBA = (0.72, 0.58, 0.42, 1.0)
@@ -90,7 +91,7 @@ class World:
         return body
 
     def _add_robot(self) -> None:
-        from jointpnp_cli.robot import ARM_JOINTS, ARM_URDF
+        from jointpnp_cli.robot.iiwa7_reflex import ARM_JOINTS, ARM_URDF
 
         c = self.client
         flags = pybullet.URDF_USE_INERTIA_FROM_FILE

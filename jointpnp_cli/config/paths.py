@@ -1,0 +1,10 @@
+"""TODO-DOC"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+
+
+CONF_DIR = REPO_ROOT / "conf"

@@ -1,0 +1,315 @@
+"""Physical execution of a planned pick and place (DESIGN §6 "Execution"): joint position control at 240 Hz.
+
+:func:`execute` runs a :class:`~jointpnp_cli.motion.trajectory.PickPlaceMotion` in a :class:`World` whose arm is
+at the motion's start (home): preshape → ``to_pregrasp`` → ``approach`` → ``close`` → ``lift`` → ``hold`` →
+``transfer`` → ``descend`` → ``open`` → ``retract`` [→ ``to_home``] → ``settle``. The object is held by friction
+alone (never a constraint between hand and object); the hand is actuated by :class:`HandController` (setting V4).
+
+This module owns the runner: the phases in order, the arm's control and the stop conditions. A segment's targets
+per physics step come from :mod:`jointpnp_cli.execution.timing`; what happened is recorded as the
+:class:`~jointpnp_cli.execution.record.Execution` it returns. Every physics step the 7 arm joints get a
+POSITION_CONTROL target and a feed-forward velocity, with motor forces of the URDF torque limits ×
+``arm_force_scale`` and the config's position and velocity gains.
+
+While the object is carried (lift, hold, transfer, descend) the execution checks every ``execution.check_every``
+steps whether it is lost: no hand link touches it and it has moved ``execution.lost_slip`` m in the palm frame
+since the end of the close. A lost object, or an arm that cannot reach a segment's end (``execution.blocked_tol``
+rad), stops the motion early: the arm holds where it is and the world settles for ``settle_s`` so that the
+outcome can be judged.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from jointpnp_cli.config.schema.motion import ExecutionConfig
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.execution.record import Execution, PhaseRecord
+from jointpnp_cli.execution.timing import sample_segment
+from jointpnp_cli.geometry import Pose, quat_to_matrix
+from jointpnp_cli.motion.trajectory import PickPlaceMotion, Segment
+from jointpnp_cli.robot import iiwa7_reflex as robot
+from jointpnp_cli.scene.bullet import pybullet
+from jointpnp_cli.sim.hand import HandController, link_index
+from jointpnp_cli.sim.world import World
+
+if TYPE_CHECKING:
+    from jointpnp_cli.robot.kinematics import ArmKinematics
+
+PHASES = (
+    "to_pregrasp",
+    "approach",
+    "close",
+    "lift",
+    "hold",
+    "transfer",
+    "descend",
+    "touchdown",
+    "relax",
+    "open",
+    "retract",
+    "to_home",
+    "settle",
+)  # fmt: skip (to_home: only when the motion has one)
+SUPPORT_BAND = 0.01  # m: contacts this close to the carried object's lowest point hold it up
+CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
+
+
+@dataclass(frozen=True)
+class StepInfo:
+    """What the ``hook`` of :func:`execute` is told: the phase, physics steps and simulated seconds since the
+    start, the world (e.g. to render a frame) and the hand (for its state and contacts)."""
+
+    phase: str
+    step: int
+    sim_s: float
+    world: World
+    hand: HandController
+
+
+StepHook = Callable[[StepInfo], None]
+
+
+# ----------------------------------------------------------------------------- the runner
+
+
+@dataclass
+class _Phase:
+    """Accumulators of the phase being executed."""
+
+    name: str
+    wall0: float
+    steps: int = 0
+    err_max: float = 0.0
+    err_sq: float = 0.0
+    err_end: float = 0.0
+    peak_speed: float = 0.0
+
+    def track(self, err: np.ndarray) -> None:
+        """Add one step's tracking error ``err`` (7,) rad."""
+        self.steps += 1
+        self.err_end = float(err.max())
+        self.err_max = max(self.err_max, self.err_end)
+        self.err_sq += float(err @ err)
+
+
+@dataclass
+class _Runner:
+    """Steps one world with the arm under position control and the hand's pre-step; records the phases."""
+
+    world: World
+    hand: HandController
+    ex: ExecutionConfig
+    pick: str
+    hook: StepHook | None
+    hook_every: int
+    records: list[PhaseRecord] = field(default_factory=list)
+    step_count: int = 0
+    stop_reason: str = ""
+    grip: np.ndarray | None = None  # the pick object's position in the palm frame at the end of the close
+    q_cmd: np.ndarray = field(default_factory=lambda: np.zeros(7))
+
+    def __post_init__(self) -> None:
+        c, rid = self.world.client, self.world.robot_id
+        assert rid is not None, "execution needs a world with a robot"
+        self.client, self.robot = c, rid
+        self.dt = self.world.cfg.sim.physics.time_step
+        self.forces = (np.asarray(robot.ARM_TORQUE_LIMITS) * self.ex.arm_force_scale).tolist()
+        self.kp, self.kd = [self.ex.position_gain] * 7, [self.ex.velocity_gain] * 7
+        self.palm_link = link_index(c, rid, robot.PALM_LINK)
+        self.body = self.world.body_ids[self.pick]
+        self.q_cmd = self.world.arm_q()
+        self._current: _Phase | None = None
+
+    # -- stepping
+
+    def command(self, q: np.ndarray, v: np.ndarray) -> None:
+        self.q_cmd = q
+        self.client.setJointMotorControlArray(
+            self.robot, self.world.arm_joints, pybullet.POSITION_CONTROL, targetPositions=q.tolist(),
+            targetVelocities=v.tolist(), forces=self.forces, positionGains=self.kp, velocityGains=self.kd,
+        )  # fmt: skip
+
+    def step(self) -> None:
+        """One physics step: distal springs, the step, the tracking error, the hook."""
+        self.hand.pre_step()
+        self.client.stepSimulation()
+        self.step_count += 1
+        ph = self._current
+        assert ph is not None
+        q = np.array([s[0] for s in self.client.getJointStates(self.robot, self.world.arm_joints)])
+        ph.track(np.abs(q - self.q_cmd))
+        if ph.steps % self.ex.check_every == 0:
+            speeds = [self.world.object_speed(n) for n in self.world.body_ids]
+            ph.peak_speed = max(ph.peak_speed, *speeds, 0.0)
+        if self.hook is not None and self.step_count % self.hook_every == 0:
+            self.hook(StepInfo(ph.name, self.step_count, self.step_count * self.dt, self.world, self.hand))
+
+    def begin(self, name: str) -> None:
+        self._current = _Phase(name, time.perf_counter())
+
+    def end(self) -> None:
+        ph = self._current
+        assert ph is not None
+        n = max(ph.steps, 1)
+        self.records.append(
+            PhaseRecord(
+                ph.name, ph.steps * self.dt, time.perf_counter() - ph.wall0, self.world.object_poses(),
+                self.hand.finger_contacts(self.body), ph.err_max, math.sqrt(ph.err_sq / (7 * n)), ph.err_end,
+                self.palm_error(), ph.peak_speed,
+            )
+        )  # fmt: skip
+        self._current = None
+
+    # -- state
+
+    def palm_pose(self) -> Pose:
+        state = self.client.getLinkState(self.robot, self.palm_link, computeForwardKinematics=True)
+        return Pose(np.array(state[4]), np.array(state[5]))
+
+    def palm_error(self) -> float:
+        """Distance (m) of the palm from where the commanded joint angles put it (torch FK of the same URDF)."""
+        import torch
+
+        with torch.no_grad():
+            target = _kinematics().fk(torch.as_tensor(self.q_cmd, dtype=torch.float64))[:3, 3].numpy()
+        return float(np.linalg.norm(target - self.palm_pose().position))
+
+    def object_in_palm(self) -> np.ndarray:
+        palm, obj = self.palm_pose(), self.world.object_pose(self.pick)
+        return quat_to_matrix(palm.quat).T @ (obj.position - palm.position)
+
+    def lost(self) -> bool:
+        """The carried object is gone: no hand link touches it and it moved ``lost_slip`` in the palm frame."""
+        if self.grip is None or self.hand.hand_contacts(self.body):
+            return False
+        return bool(np.linalg.norm(self.object_in_palm() - self.grip) > self.ex.lost_slip)
+
+    # -- phases
+
+    def follow(self, name: str, seg: Segment) -> bool:
+        """Execute ``seg`` as phase ``name``; False when the motion must stop (lost object, blocked arm)."""
+        self.begin(name)
+        targets, velocities = sample_segment(seg, self.ex, self.dt)
+        carry = name in CARRY_PHASES
+        for k in range(len(targets)):
+            self.command(targets[k], velocities[k])
+            self.step()
+            if carry and (k + 1) % self.ex.check_every == 0 and self.lost():
+                self.stop_reason = "object_lost"
+                break
+        ok = not self.stop_reason and self._reached(seg.end)
+        self.end()
+        return ok
+
+    def touchdown(self, descend: Segment) -> None:
+        """Guarded end of the descent: keep going down the descent's last joint-space direction at
+        ``touchdown_speed`` until the carried object touches something other than the hand (or ``touchdown`` m
+        more), so that it is released resting rather than dropped from the planned height (≤ the rest band)."""
+        self.begin("touchdown")
+        length = descend.length_m or 0.0
+        if len(descend.q) >= 2 and length > 0 and self.ex.touchdown > 0 and not self.supported():
+            step = (descend.q[-1] - descend.q[0]) / length  # rad per metre of palm travel, near the end
+            n = max(1, round(self.ex.touchdown / self.ex.touchdown_speed / self.dt))
+            for k in range(1, n + 1):
+                self.command(descend.q[-1] + step * self.ex.touchdown * k / n, step * self.ex.touchdown_speed)
+                self.step()
+                if k % 4 == 0 and self.supported():
+                    break
+        self.command(self.world.arm_q(), np.zeros(7))
+        self.end()
+
+    def supported(self) -> bool:
+        """The carried object rests on something: it touches a body other than the robot within ``SUPPORT_BAND``
+        of its lowest point (a neighbour touched on the side does not hold it up)."""
+        contacts = self.client.getContactPoints(bodyA=self.body)
+        low = self.client.getAABB(self.body)[0][2]
+        return any(c[2] != self.robot and c[5][2] <= low + SUPPORT_BAND for c in contacts)
+
+    def _reached(self, q_end: np.ndarray) -> bool:
+        if float(np.abs(self.world.arm_q() - q_end).max()) <= self.ex.blocked_tol:
+            return True
+        self.stop_reason = "arm_blocked"
+        return False
+
+    def still(self, name: str, seconds: float, check: bool = False) -> bool:
+        """``seconds`` with the arm holding its last target (the hand does what it was told)."""
+        self.begin(name)
+        self.command(self.q_cmd, np.zeros(7))
+        for k in range(max(0, round(seconds / self.dt))):
+            self.step()
+            if check and (k + 1) % self.ex.check_every == 0 and self.lost():
+                self.stop_reason = "object_lost"
+                break
+        self.end()
+        return not self.stop_reason
+
+
+@functools.lru_cache(maxsize=1)
+def _kinematics() -> ArmKinematics:
+    from jointpnp_cli.robot.kinematics import ArmKinematics
+
+    return ArmKinematics()
+
+
+# ----------------------------------------------------------------------------- execute
+
+
+def execute(
+    world: World, motion: PickPlaceMotion, cfg: Config, pick: str, hook: StepHook | None = None, hook_every: int = 8
+) -> Execution:
+    """Run ``motion`` in ``world`` by physics and return what happened (see the module docstring).
+
+    ``pick`` names the object to carry (a key of ``world.body_ids``). The arm is teleported to the motion's first
+    waypoint if it is not there (the distance is recorded as ``start_offset``) and the hand reset open at the
+    motion's preshape. ``hook`` (if any) is called every ``hook_every`` physics steps (8: 30 Hz) with a
+    :class:`StepInfo`, e.g. to draw a GUI or record video frames. Nothing is judged here: see
+    :func:`jointpnp_cli.execution.outcome.judge`.
+    """
+    assert world.robot_id is not None, "execution needs a world with a robot"
+    start = motion.to_pregrasp.start
+    offset = float(np.abs(world.arm_q() - start).max())
+    if offset > 1e-6:
+        world.set_arm(start)
+    hand = HandController(world.client, world.robot_id, world.cfg.sim.physics)
+    hand.reset(motion.preshape)
+    start_poses = world.object_poses()
+    run = _Runner(world, hand, cfg.execution, pick, hook, max(1, hook_every))
+    run.command(start, np.zeros(7))
+    _run_phases(run, motion)
+    stopped = run.records[-1].name if run.stop_reason else ""
+    run.command(world.arm_q() if run.stop_reason else run.q_cmd, np.zeros(7))
+    run.still("settle", cfg.execution.settle_s)
+    return Execution(pick, motion.preshape, start_poses, tuple(run.records), world.object_poses(), stopped,
+                     run.stop_reason, offset, cfg.execution.explosion_speed)  # fmt: skip
+
+
+def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
+    """to_pregrasp … retract, stopping at the first phase that fails (``run.stop_reason`` says why)."""
+    ex, hand = run.ex, run.hand
+    if not (run.follow("to_pregrasp", motion.to_pregrasp) and run.follow("approach", motion.approach)):
+        return
+    hand.close()
+    run.still("close", ex.close_s)
+    run.grip = run.object_in_palm()
+    if not (run.follow("lift", motion.lift) and run.still("hold", ex.hold_s, check=True)):
+        return
+    if not (run.follow("transfer", motion.transfer) and run.follow("descend", motion.descend)):
+        return
+    run.touchdown(motion.descend)
+    hand.relax()
+    run.still("relax", ex.relax_s)
+    hand.open()
+    run.grip = None
+    run.still("open", ex.open_s)
+    retract = motion.retract
+    retracted = run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))
+    if retracted and motion.to_home is not None:
+        run.follow("to_home", motion.to_home)

@@ -1,0 +1,101 @@
+"""What an execution of a pick and place reports (DESIGN §6 "Execution"): one :class:`PhaseRecord` per executed
+phase and the whole :class:`Execution`, as :func:`~jointpnp_cli.execution.execute.execute` returns it and
+:func:`~jointpnp_cli.execution.outcome.judge` reads it (``to_json`` for ``outcome.json``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from jointpnp_cli.config.schema.motion import ExecutionConfig
+from jointpnp_cli.geometry import Pose
+
+
+@dataclass(frozen=True)
+class PhaseRecord:
+    """One executed phase. ``sim_s``/``wall_s``: simulated and wall-clock seconds; ``poses``: every object's world
+    pose at the phase end; ``finger_contacts``: finger links touching the pick object then; arm tracking error
+    |q_cmd − q| in rad over the phase's steps and joints: ``tracking_max``, ``tracking_rms``, and the largest
+    joint's error at the end, ``tracking_end``; ``palm_error_m``: the palm's distance (m) from where the
+    commanded joints would put it, at the phase end; ``peak_speed``: the fastest object's linear speed (m/s),
+    sampled every ``execution.check_every`` steps (> ``execution.explosion_speed``: a simulation artefact, not a
+    real motion)."""
+
+    name: str
+    sim_s: float
+    wall_s: float
+    poses: Mapping[str, Pose]
+    finger_contacts: tuple[str, ...]
+    tracking_max: float
+    tracking_rms: float
+    tracking_end: float
+    palm_error_m: float
+    peak_speed: float
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "name": self.name, "sim_s": self.sim_s, "wall_s": self.wall_s,
+            "finger_contacts": list(self.finger_contacts), "tracking_max_rad": self.tracking_max,
+            "tracking_rms_rad": self.tracking_rms, "tracking_end_rad": self.tracking_end,
+            "palm_error_m": self.palm_error_m, "peak_speed_m_s": self.peak_speed,
+        }  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Execution:
+    """A finished execution of ``pick``'s motion. ``start_poses``/``final_poses``: every object's world pose
+    before the motion and after the final settling; ``phases`` in execution order (a stopped execution ends
+    with the phase it stopped in, then ``settle``); ``stopped_in`` is that phase and ``stop_reason`` why
+    (``object_lost`` | ``arm_blocked``), both "" when the whole motion ran; ``explosion_speed`` (m/s) is the
+    ``execution.explosion_speed`` it ran with."""
+
+    pick: str
+    preshape: float
+    start_poses: Mapping[str, Pose]
+    phases: tuple[PhaseRecord, ...]
+    final_poses: Mapping[str, Pose]
+    stopped_in: str = ""
+    stop_reason: str = ""
+    start_offset: float = 0.0  # rad: the arm's distance from the motion's first waypoint before it started
+    explosion_speed: float = ExecutionConfig.explosion_speed  # m/s: a faster object means the physics blew up
+
+    @property
+    def completed(self) -> bool:
+        return not self.stopped_in
+
+    @property
+    def sim_s(self) -> float:
+        return float(sum(p.sim_s for p in self.phases))
+
+    @property
+    def wall_s(self) -> float:
+        return float(sum(p.wall_s for p in self.phases))
+
+    @property
+    def tracking_max(self) -> float:
+        """Largest arm tracking error (rad) over every phase."""
+        return max((p.tracking_max for p in self.phases), default=0.0)
+
+    @property
+    def peak_speed(self) -> float:
+        """Fastest object speed (m/s) seen; above ``explosion_speed`` the physics blew up somewhere."""
+        return max((p.peak_speed for p in self.phases), default=0.0)
+
+    @property
+    def exploded(self) -> bool:
+        return self.peak_speed > self.explosion_speed
+
+    def phase(self, name: str) -> PhaseRecord | None:
+        """The record of phase ``name``, None when it was not reached."""
+        return next((p for p in self.phases if p.name == name), None)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "pick": self.pick, "preshape": self.preshape, "completed": self.completed,
+            "stopped_in": self.stopped_in, "stop_reason": self.stop_reason, "sim_s": self.sim_s,
+            "wall_s": self.wall_s, "tracking_max_rad": self.tracking_max, "start_offset_rad": self.start_offset,
+            "peak_speed_m_s": self.peak_speed, "exploded": self.exploded,
+            "phases": [p.to_json() for p in self.phases],
+        }  # fmt: skip

@@ -1,0 +1,172 @@
+"""Motion planning of a pick and place (DESIGN §6 "Motion"): OMPL in the arm's 7-D joint space against the
+*perceived* world of :class:`~jointpnp_cli.motion.checker.MotionChecker`.
+
+This module owns the assembly: ``plan_pick_place(plan, scene, obs, q_home, cfg, seed)`` returns a
+:class:`~jointpnp_cli.motion.trajectory.PickPlaceMotion` (home → pre-grasp free, straight approach, [close],
+straight lift with the object attached, orientation-held transfer to the pre-place, straight descent, [open],
+straight retract) or a :class:`MotionFailure` naming the stage and the reason. Every segment's first
+configuration is the previous one's last. The straight segments are solved first (they are cheap and fail fast),
+the OMPL queries last. Near its anchor a straight segment is relaxed: the approach may touch the pick object, the
+lift leaves its table, the descent and the retract may touch the placement table (to ``margin + place_touch``).
+
+:class:`MotionPlanner` combines the queries, each in a module of its own:
+
+* free segments and the dense re-check: :mod:`jointpnp_cli.motion.free`;
+* the orientation-held transfer (:class:`UprightConstraint`, constrained planning, the free fallback with a tilt
+  check): :mod:`jointpnp_cli.motion.transfer`;
+* straight segments (damped least-squares IK along a line, tilted retries): :mod:`jointpnp_cli.motion.straight`.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from jointpnp_cli.config import MotionConfig
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.motion.checker import JointVector, MotionChecker, table_name
+from jointpnp_cli.motion.free import MotionError, tilt
+from jointpnp_cli.motion.straight import STRAIGHT_TILTS, StraightPlanner, anchor_zone
+from jointpnp_cli.motion.trajectory import PickPlaceMotion, Segment
+from jointpnp_cli.motion.transfer import TransferPlanner, UprightConstraint
+
+__all__ = [
+    "MotionError",
+    "MotionFailure",
+    "MotionPlanner",
+    "UprightConstraint",
+    "plan_pick_place",
+    "tilt",
+]
+
+
+@dataclass(frozen=True)
+class MotionFailure:
+    """Motion planning failed at ``stage`` (a segment name) for ``reason`` (one of
+    :data:`~jointpnp_cli.motion.free.REASONS`); ``detail`` is for people; ``time_s`` the motion planner's seconds
+    until then, ``times`` per segment planned so far."""
+
+    stage: str
+    reason: str
+    detail: str
+    time_s: float = 0.0
+    times: dict[str, float] = field(default_factory=dict)
+
+
+class MotionPlanner(TransferPlanner, StraightPlanner):
+    """Joint-space queries against one :class:`MotionChecker`: :meth:`free`, :meth:`transfer`, :meth:`straight`
+    and :meth:`check_path`; every query raises :class:`MotionError` on failure."""
+
+
+# ----------------------------------------------------------------------------- the pick and place
+
+
+class _Stages:
+    """Runs the named stages of one pick and place, timing each; the first failure ends it."""
+
+    def __init__(self) -> None:
+        self.times: dict[str, float] = {}
+        self.start = time.perf_counter()
+
+    def run(self, stage: str, fn: Callable[[], np.ndarray]) -> np.ndarray:
+        t = time.perf_counter()
+        try:
+            return fn()
+        except MotionError as exc:
+            self.times[stage] = time.perf_counter() - t
+            raise _StageFailure(MotionFailure(stage, exc.reason, exc.detail, self.elapsed(), dict(self.times))) from exc
+        finally:
+            self.times.setdefault(stage, time.perf_counter() - t)
+
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.start
+
+
+class _StageFailure(Exception):
+    def __init__(self, failure: MotionFailure) -> None:
+        super().__init__(failure.detail)
+        self.failure = failure
+
+
+def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: Config | MotionConfig,
+                    seed: int = 0, support: tuple[str, ...] = (),
+                    home: JointVector | None = None) -> PickPlaceMotion | MotionFailure:  # fmt: skip
+    """Motion for a :class:`~jointpnp_cli.planning.plan.PickPlacePlan` in the world perceived as ``obs``
+    (:class:`~jointpnp_cli.perception.sense.Observation`) with the tables of ``scene`` (:class:`SceneSpec`), from
+    ``q_home`` (7,) rad. ``support``: sensed objects the placement rests on (a stack), which the descent and the
+    retract may touch like the placement table. ``home``: also plan ``to_home``, from the retract's end back to
+    ``home`` with the object left at its planned place (a sequence's next step starts there, and its cameras see
+    past the arm). ``times``: seconds per segment, ``checker`` (building the perceived world), ``total``.
+
+    A plan that turns the object (SE(3), a stack) has different palm tilts at grasp and at place: its transfer is
+    planned free, not orientation-held."""
+    mcfg = cfg.motion if isinstance(cfg, Config) else cfg
+    stages = _Stages()
+    needed = (plan.q_grasp, plan.q_place, plan.palm_in_object, plan.object_pick, plan.object_place)
+    if any(v is None for v in needed):
+        return MotionFailure("plan", "no_plan", f"the plan has no solution ({plan.status})", 0.0)
+    t = time.perf_counter()
+    objects = {name: cloud.points for name, cloud in obs.objects.items()}
+    with MotionChecker.from_observation(scene.tables, objects, obs.pick, plan.object_pick, float(plan.preshape or 0.0),
+                                        mcfg.margin) as checker:  # fmt: skip
+        stages.times["checker"] = time.perf_counter() - t
+        try:
+            mp = MotionPlanner(checker, mcfg, seed)
+            segments = _plan_segments(mp, plan, scene, obs, np.asarray(q_home), stages, support)
+            if home is not None:
+                checker.detach(plan.object_place)
+                back = stages.run("to_home", lambda: mp.free(segments["retract"].end, np.asarray(home),
+                                                             "no_motion_to_home"))  # fmt: skip
+                segments["to_home"] = Segment("to_home", back)
+        except _StageFailure as exc:
+            return exc.failure
+    stages.times["total"] = stages.elapsed()
+    return PickPlaceMotion(preshape=float(plan.preshape or 0.0), times=dict(stages.times), **segments)
+
+
+def _plan_segments(mp: MotionPlanner, plan: Any, scene: Any, obs: Any, q_home: np.ndarray,
+                   stages: _Stages, support: tuple[str, ...] = ()) -> dict[str, Segment]:  # fmt: skip
+    """The six segments, cheapest first; raises :class:`_StageFailure`."""
+    ch, cfg, m = mp.checker, mp.cfg, mp.cfg.margin
+    q_grasp, q_place = np.asarray(plan.q_grasp, dtype=float), np.asarray(plan.q_place, dtype=float)
+    x_grasp, x_place = ch.palm_pose(q_grasp)[:3, 0], ch.palm_pose(q_place)[:3, 0]
+    up = np.array([0.0, 0.0, 1.0])
+    xy = (float(plan.object_pick[0, 3]), float(plan.object_pick[1, 3]))
+    pick_table = frozenset(table_name(t.name) for t in scene.tables if t.contains(xy))  # under the sensed object
+    place_touch = {table_name(scene.task.region): m + cfg.place_touch} | {n: m + cfg.place_touch for n in support}
+    if not ch.valid(q_home):
+        detail = f"home configuration invalid: {ch.collisions(q_home)[:3]}"
+        raise _StageFailure(MotionFailure("to_pregrasp", "start_in_collision", detail, stages.elapsed()))
+    approach = stages.run("approach", lambda: mp.straight(q_grasp, -cfg.pregrasp_offset * x_grasp, True,
+                          ("no_ik_pregrasp", "approach_blocked"), anchor_zone(frozenset({obs.pick}))))  # fmt: skip
+    ch.detach(plan.object_place)
+    retract_zone = anchor_zone(frozenset({obs.pick}), place_touch)
+    retract = stages.run("retract", lambda: mp.straight(q_place, -cfg.retract * x_place, False,
+                         ("retract_blocked", "retract_blocked"), retract_zone, STRAIGHT_TILTS))  # fmt: skip
+    ch.attach(q_grasp, plan.palm_in_object)
+    lift = stages.run("lift", lambda: mp.straight(q_grasp, cfg.lift * up, False, ("lift_blocked", "lift_blocked"),
+                      anchor_zone(pick_table), STRAIGHT_TILTS))  # fmt: skip
+    place_zone = anchor_zone(touch=place_touch)
+    descend = stages.run("descend", lambda: mp.straight(q_place, cfg.preplace_offset * up, True,
+                         ("no_ik_preplace", "descent_blocked"), place_zone, STRAIGHT_TILTS))  # fmt: skip
+    ch.detach()
+    to_pregrasp = stages.run("to_pregrasp", lambda: mp.free(q_home, approach[0], "no_motion_to_pregrasp"))
+    ch.attach(q_grasp, plan.palm_in_object)
+    vertical = ch.vertical_in_palm(q_grasp)
+    if tilt(ch, descend[0], vertical) > cfg.orientation_tol:  # the plan turns the object (SE(3)): free transfer
+        transfer = stages.run("transfer", lambda: mp.free(lift[-1], descend[0], "no_motion_to_preplace"))
+    else:
+        transfer = stages.run("transfer", lambda: mp.transfer(lift[-1], descend[0], vertical))
+    ch.detach()
+    return {
+        "to_pregrasp": Segment("to_pregrasp", to_pregrasp),
+        "approach": Segment("approach", approach, True, cfg.pregrasp_offset),
+        "lift": Segment("lift", lift, True, cfg.lift),
+        "transfer": Segment("transfer", transfer),
+        "descend": Segment("descend", descend, True, cfg.preplace_offset),
+        "retract": Segment("retract", retract, True, cfg.retract),
+    }

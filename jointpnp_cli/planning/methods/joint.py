@@ -1,0 +1,34 @@
+"""TODO-DOC"""
+
+from __future__ import annotations
+
+import time
+
+from jointpnp_cli.planning.methods.base import (
+    MethodResult,
+    PlanContext,
+    by_cost,
+    failed,
+    finish,
+    grasp_samples,
+    pairs,
+    place_inits,
+)
+from jointpnp_cli.planning.problem import Stage
+from jointpnp_cli.planning.solver import SolveStatus, solve_ranked
+
+
+def joint(ctx: PlanContext) -> MethodResult:
+    """Everything at once from ``n_inits`` (grasp, best place) initialisations."""
+    start, pl = time.perf_counter(), ctx.cfg.planning
+    grasps = grasp_samples(ctx, 2 * pl.n_inits)
+    if not len(grasps):
+        return failed(SolveStatus.NO_INIT, "no IK-feasible grasp among the MDN samples", time.perf_counter() - start)
+    xs = pairs(grasps, place_inits(ctx, grasps, pl.place_candidates, per_grasp=1))
+    if not len(xs):
+        return failed(SolveStatus.NO_INIT, "no reachable collision-free placement for any grasp sample",
+                       time.perf_counter() - start)  # fmt: skip
+    xs = by_cost(ctx, xs)[0][: pl.n_inits]
+    t_init = time.perf_counter() - start
+    prob = ctx.problem(Stage.JOINT)
+    return finish(ctx, solve_ranked(prob, xs, pl.solver, str(ctx.device)), prob, t_init, len(xs))

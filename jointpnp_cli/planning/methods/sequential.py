@@ -1,0 +1,56 @@
+"""TODO-DOC"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import torch
+
+from jointpnp_cli.planning.init import (
+    GraspSamples,
+    rank_grasps,
+)
+from jointpnp_cli.planning.methods.base import MethodResult, PlanContext, failed, finish, grasp_samples, place_inits
+from jointpnp_cli.planning.problem import N_ARM, Stage
+from jointpnp_cli.planning.solver import SolveResult, SolveStatus, solve, solve_ranked
+
+
+def sequential(ctx: PlanContext) -> MethodResult:
+    """Pick then place: the best grasp alone, frozen, then the placement that suits it."""
+    start, pl = time.perf_counter(), ctx.cfg.planning
+    grasps = grasp_samples(ctx, pl.n_inits)
+    if not len(grasps):
+        return failed(SolveStatus.NO_INIT, "no IK-feasible grasp among the MDN samples", time.perf_counter() - start)
+    x0 = torch.cat([grasps.q, grasps.preshape[:, None]], 1).cpu().numpy()
+    t_init = time.perf_counter() - start
+    gprob = ctx.problem(Stage.GRASP)
+    first = solve(gprob, x0, pl.solver, str(ctx.device))
+    stages = {"grasp": first.status.value}
+    if not first.feasible:
+        reason = f"grasp stage found no feasible grasp ({first.status.value})"
+        return failed(SolveStatus.INFEASIBLE, reason, t_init, first.wall_time_s, **_counts(len(x0), first, stages))
+    q_grasp, preshape = first.x[:N_ARM], float(first.x[N_ARM])
+    start = time.perf_counter()
+    chosen = _grasps_from(ctx, q_grasp, preshape)
+    places = place_inits(ctx, chosen, 2 * pl.place_candidates, per_grasp=pl.n_inits)[0]
+    t_init += time.perf_counter() - start
+    if not len(places):
+        reason = "no feasible place init for the grasp chosen first"
+        return failed(SolveStatus.NO_INIT, reason, t_init, first.wall_time_s, **_counts(len(x0), first, stages))
+    pprob = ctx.problem(Stage.PLACE, fixed_grasp=(q_grasp, preshape))
+    ranked = solve_ranked(pprob, places.q.cpu().numpy(), pl.solver, str(ctx.device))
+    second, out = ranked[0], finish(ctx, ranked, pprob, t_init, len(x0) + len(places))
+    return MethodResult(out.x, out.status, out.reason, out.report, t_init, first.wall_time_s + second.wall_time_s,
+                        out.n_inits, first.outer_iterations + second.outer_iterations,
+                        stages | {"place": second.status.value}, out.alternatives)  # fmt: skip
+
+
+def _counts(n: int, res: SolveResult, stages: dict[str, str]) -> dict[str, object]:
+    return {"n_inits": n, "iterations": res.outer_iterations, "stages": stages}
+
+
+def _grasps_from(ctx: PlanContext, q: np.ndarray, preshape: float) -> GraspSamples:
+    """One-row :class:`GraspSamples` of a solved grasp (q (7,), preshape)."""
+    qt = torch.as_tensor(q[None], dtype=torch.float64, device=ctx.device)
+    return rank_grasps(ctx.scorer, ctx.scene, ctx.kin, qt, qt.new_tensor([preshape]))

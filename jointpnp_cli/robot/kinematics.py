@@ -1,0 +1,286 @@
+"""Batched, differentiable forward kinematics, Jacobians and IK of the arm (torch, pytorch-kinematics).
+
+The chain is built from the same URDF PyBullet loads (``robot.ARM_URDF``), from the base link
+``iiwa_link_0`` (= world: the robot base is at the origin) to the ``palm`` frame of DESIGN §3.
+Every pose is a homogeneous transform ``[..., 4, 4]`` in the base/world frame, m and rad; joint
+vectors are ``[..., 7]`` in the order of ``robot.ARM_JOINTS``. Device and dtype follow the
+``ArmKinematics`` instance (default cpu, float64).
+
+Note: pytorch-kinematics parses URDF origins in float32, so frame offsets carry ~1e-7 rounding
+whatever the working dtype (far below the 1e-5 m agreement with PyBullet that the tests demand).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytorch_kinematics as pk
+import torch
+from torch import Tensor
+
+from jointpnp_cli.robot.iiwa7_reflex import (
+    ARM_JOINTS,
+    ARM_LOWER,
+    ARM_UPPER,
+    ARM_URDF,
+    BASE_LINK,
+    FLANGE_LINK,
+    PALM_LINK,
+)
+
+N_ARM = len(ARM_JOINTS)
+
+
+@dataclass(frozen=True)
+class IKResult:
+    """Best IK solution per target.
+
+    ``q`` [B, 7] rad within the joint limits; ``pos_err`` [B] m (palm position error);
+    ``rot_err`` [B] rad (geodesic palm orientation error); ``success`` [B] bool (both within tolerance).
+    """
+
+    q: Tensor
+    pos_err: Tensor
+    rot_err: Tensor
+    success: Tensor
+
+
+def rotation_log(rot: Tensor) -> Tensor:
+    """Rotation vectors ``[..., 3]`` (axis · angle, angle in [0, π]) of rotation matrices ``[..., 3, 3]``.
+
+    Robust near 0 (first-order series) and near π (axis from the symmetric part).
+    """
+    skew = 0.5 * torch.stack(
+        [rot[..., 2, 1] - rot[..., 1, 2], rot[..., 0, 2] - rot[..., 2, 0], rot[..., 1, 0] - rot[..., 0, 1]],
+        -1,
+    )
+    sin = skew.norm(dim=-1)
+    cos = 0.5 * (rot.diagonal(dim1=-2, dim2=-1).sum(-1) - 1.0)
+    angle = torch.atan2(sin, cos)
+    small = torch.where(sin > 1e-12, angle / sin.clamp_min(1e-12), torch.ones_like(sin))
+    near = skew * small.unsqueeze(-1)
+    # For angles past π/2: (R + Rᵀ)/2 - cos·I = (1 - cos) a aᵀ; take its strongest column.
+    eye = torch.eye(3, dtype=rot.dtype, device=rot.device)
+    outer = (0.5 * (rot + rot.transpose(-1, -2)) - cos[..., None, None] * eye) / (1.0 - cos).clamp_min(1e-12)[
+        ..., None, None
+    ]
+    col = outer.diagonal(dim1=-2, dim2=-1).argmax(-1)
+    axis = torch.gather(outer, -1, col[..., None, None].expand(*col.shape, 3, 1)).squeeze(-1)
+    axis = axis / axis.norm(dim=-1, keepdim=True).clamp_min(1e-12)
+    sign = torch.where((axis * skew).sum(-1) < 0, -1.0, 1.0).to(rot.dtype)
+    far = axis * (sign * angle).unsqueeze(-1)
+    return torch.where((cos < 0).unsqueeze(-1), far, near)
+
+
+def pose_error(target: Tensor, current: Tensor) -> Tensor:
+    """Twist-like error ``[..., 6]`` taking ``current`` to ``target`` (both ``[..., 4, 4]``, world frame).
+
+    First 3: position difference (m); last 3: rotation vector of ``R_target R_currentᵀ`` (rad),
+    matching the rows of :meth:`ArmKinematics.jacobian` (linear first, world-frame angular).
+    """
+    dp = target[..., :3, 3] - current[..., :3, 3]
+    dr = rotation_log(target[..., :3, :3] @ current[..., :3, :3].transpose(-1, -2))
+    return torch.cat([dp, dr], -1)
+
+
+class ArmKinematics:
+    """FK, Jacobians and IK of the iiwa chain from the base to the ``palm`` frame.
+
+    ``fk``/``fk_links``/``jacobian`` take joint angles ``q`` of shape ``[..., 7]`` (rad) and are
+    differentiable through torch autograd (first order; pytorch-kinematics attaches an analytic
+    backward). ``lower``/``upper`` [7] are the joint limits (rad).
+    """
+
+    def __init__(
+        self,
+        urdf_path: Path = ARM_URDF,
+        *,
+        device: torch.device | str = "cpu",
+        dtype: torch.dtype = torch.float64,
+    ) -> None:
+        chain = pk.build_serial_chain_from_urdf(_without_contact(Path(urdf_path).read_text()), PALM_LINK, BASE_LINK)
+        self.chain = chain.to(dtype=dtype, device=device)
+        if tuple(self.chain.get_joint_parameter_names()) != ARM_JOINTS:
+            raise ValueError(f"{urdf_path}: chain joints {self.chain.get_joint_parameter_names()} != {ARM_JOINTS}")
+        self.device, self.dtype = torch.device(device), dtype
+        self.lower = torch.tensor(ARM_LOWER, dtype=dtype, device=self.device)
+        self.upper = torch.tensor(ARM_UPPER, dtype=dtype, device=self.device)
+        self.frame_names: tuple[str, ...] = tuple(self.chain.get_frame_names(exclude_fixed=False))
+        self._frame_idx = {name: self.chain.frame_to_idx[name] for name in self.frame_names}
+
+    def _all_frames(self, q: Tensor) -> Tensor:
+        """World transforms of every chain frame, ``[n_frames, N, 4, 4]`` for ``q`` [N, 7]."""
+        return self.chain.forward_kinematics_tensor(q)
+
+    def frame(self, q: Tensor, name: str) -> Tensor:
+        """World pose ``[..., 4, 4]`` of chain frame ``name`` (any of ``frame_names``)."""
+        flat = q.reshape(-1, N_ARM)
+        return self._all_frames(flat)[self._frame_idx[name]].reshape(*q.shape[:-1], 4, 4)
+
+    def fk(self, q: Tensor) -> Tensor:
+        """Palm pose ``[..., 4, 4]`` in the base/world frame for ``q`` [..., 7] rad."""
+        return self.frame(q, PALM_LINK)
+
+    def fk_flange(self, q: Tensor) -> Tensor:
+        """Flange pose ``[..., 4, 4]`` in the base/world frame for ``q`` [..., 7] rad."""
+        return self.frame(q, FLANGE_LINK)
+
+    def fk_links(self, q: Tensor) -> dict[str, Tensor]:
+        """World poses ``[..., 4, 4]`` of every chain frame by name.
+
+        The frames: ``iiwa_link_0..7``, ``flange``, ``hand_adapter``, ``shell``, ``palm``.
+        """
+        frames = self._all_frames(q.reshape(-1, N_ARM))
+        batch = q.shape[:-1]
+        return {name: frames[i].reshape(*batch, 4, 4) for name, i in self._frame_idx.items()}
+
+    def fk_and_jacobian(self, q: Tensor) -> tuple[Tensor, Tensor]:
+        """Palm pose ``[..., 4, 4]`` and palm Jacobian ``[..., 6, 7]`` from one FK pass."""
+        flat = q.reshape(-1, N_ARM)
+        frames = self._all_frames(flat)
+        jac = self.chain.jacobian_tensor(flat, all_transforms=frames)
+        pose = frames[self._frame_idx[PALM_LINK]]
+        return pose.reshape(*q.shape[:-1], 4, 4), jac.reshape(*q.shape[:-1], 6, N_ARM)
+
+    def jacobian(self, q: Tensor) -> Tensor:
+        """Geometric palm Jacobian ``[..., 6, 7]`` in the base/world frame at the palm origin.
+
+        Rows 0-2: linear velocity of the palm origin (m/s per rad/s); rows 3-5: angular velocity.
+        """
+        return self.fk_and_jacobian(q)[1]
+
+    def random_q(self, n: int, generator: torch.Generator | None = None, margin: float = 0.0) -> Tensor:
+        """``n`` joint vectors ``[n, 7]`` uniform within the limits shrunk by ``margin`` rad on each side."""
+        device = generator.device if generator is not None else torch.device("cpu")
+        u = torch.rand(n, N_ARM, generator=generator, dtype=self.dtype, device=device).to(self.device)
+        lo, hi = self.lower + margin, self.upper - margin
+        return lo + u * (hi - lo)
+
+    def clamp(self, q: Tensor) -> Tensor:
+        """``q`` [..., 7] projected onto the joint limits."""
+        return torch.maximum(torch.minimum(q, self.upper), self.lower)
+
+    def ik(
+        self,
+        target: Tensor,
+        *,
+        n_seeds: int = 8,
+        generator: torch.Generator | None = None,
+        q_seed: Tensor | None = None,
+        max_iters: int = 100,
+        pos_tol: float = 1e-3,
+        rot_tol: float = math.radians(1.0),
+        damping: float = 0.03,
+        max_step: float = 0.4,
+    ) -> IKResult:
+        """Palm IK for ``target`` [B, 4, 4] (world frame): batched damped least squares.
+
+        ``n_seeds`` starts per target, uniform within the limits (``generator``; a fixed seed 0 when
+        None, so results are deterministic). ``q_seed`` [B, 7], if given (e.g. the previous solution),
+        replaces the first start, and among the successful seeds the one nearest to it is kept;
+        otherwise the seed with the smallest error is kept. Every step is limited to ``max_step`` rad
+        (largest joint change) and projected onto the joint limits; halfway through, the unconverged
+        seeds of unsolved targets restart from fresh random configurations. Success: palm position
+        error ≤ ``pos_tol`` m and orientation error ≤ ``rot_tol`` rad (seeds are refined to a tenth of
+        both before the iterations stop).
+        """
+        opts = _IKOptions(max_iters, (pos_tol, rot_tol), damping, max_step, n_seeds)
+        target = target.to(device=self.device, dtype=self.dtype)
+        n_targets = target.shape[0]
+        seeds = self._ik_seeds(n_targets, 2 * n_seeds, generator, q_seed)
+        first, fresh = seeds[:, :n_seeds].reshape(-1, N_ARM), seeds[:, n_seeds:].reshape(-1, N_ARM)
+        q, err = self._dls(first, fresh, target.repeat_interleave(n_seeds, dim=0), opts)
+        return self._pick_best(q.reshape(n_targets, n_seeds, N_ARM), err, q_seed, opts.tol)
+
+    def _ik_seeds(
+        self, n_targets: int, n_seeds: int, generator: torch.Generator | None, q_seed: Tensor | None
+    ) -> Tensor:
+        """Starting configurations ``[B, S, 7]``: random within limits, the first one ``q_seed`` if given."""
+        if generator is None:
+            generator = torch.Generator().manual_seed(0)
+        seeds = self.random_q(n_targets * n_seeds, generator, margin=0.05).reshape(n_targets, n_seeds, N_ARM)
+        if q_seed is not None:
+            seeds[:, 0] = self.clamp(q_seed.to(device=self.device, dtype=self.dtype).reshape(n_targets, N_ARM))
+        return seeds
+
+    def _errors(self, q: Tensor, goal: Tensor) -> tuple[Tensor, Tensor, Tensor]:
+        """Pose error [N, 6], its norms [N, 2] (m, rad) and the palm Jacobian [N, 6, 7] at ``q`` [N, 7]."""
+        pose, jac = self.fk_and_jacobian(q)
+        e = pose_error(goal, pose)
+        return e, torch.stack([e[:, :3].norm(dim=-1), e[:, 3:].norm(dim=-1)], -1), jac
+
+    def _dls(self, q: Tensor, fresh: Tensor, goal: Tensor, opts: _IKOptions) -> tuple[Tensor, Tensor]:
+        """Damped least-squares iterations on ``q`` [N, 7] toward ``goal`` [N, 4, 4].
+
+        Returns the final ``q`` and its error norms ``[N, 2]`` (m, rad). A target (a group of
+        ``opts.n_seeds`` rows) leaves the batch once one of its seeds is refined to a tenth of the
+        tolerance; refined rows stop moving. ``fresh`` [N, 7] replaces the unconverged rows of the
+        targets still unsolved at ``opts.max_iters // 2``.
+        """
+        q, err = q.clone(), torch.full((q.shape[0], 2), math.inf, dtype=self.dtype, device=self.device)
+        fine = (0.1 * opts.tol[0], 0.1 * opts.tol[1])
+        active = torch.arange(q.shape[0], device=self.device)
+        with torch.no_grad():
+            for it in range(opts.max_iters + 1):
+                qa, goal_a = q[active], goal[active]
+                e, err_a, jac = self._errors(qa, goal_a)
+                if it == opts.max_iters // 2 and it > 0:
+                    swap = ~_within(err_a, opts.tol) & ~_solved(err_a, fine, opts.n_seeds)
+                    qa = torch.where(swap.unsqueeze(-1), fresh[active], qa)
+                    e, err_a, jac = self._errors(qa, goal_a)
+                err[active] = err_a
+                keep = ~_solved(err_a, fine, opts.n_seeds)
+                if it == opts.max_iters or not bool(keep.any()):
+                    break
+                moving = keep & ~_within(err_a, fine)
+                q[active] = self.clamp(qa + self._dls_step(e, jac, opts) * moving.unsqueeze(-1))
+                active = active[keep]
+        return q, err
+
+    def _dls_step(self, e: Tensor, jac: Tensor, opts: _IKOptions) -> Tensor:
+        """Joint step ``[N, 7]`` = Jᵀ (J Jᵀ + λ² I)⁻¹ e, scaled so no joint moves more than ``max_step``."""
+        eye = torch.eye(6, dtype=self.dtype, device=self.device) * opts.damping**2
+        jjt = jac @ jac.transpose(-1, -2) + eye
+        dq = (jac.transpose(-1, -2) @ torch.linalg.solve(jjt, e.unsqueeze(-1))).squeeze(-1)
+        return dq * (opts.max_step / dq.abs().amax(-1).clamp_min(1e-12)).clamp(max=1.0).unsqueeze(-1)
+
+    def _pick_best(self, q: Tensor, err: Tensor, q_seed: Tensor | None, tol: tuple[float, float]) -> IKResult:
+        """Keep one seed per target from ``q`` [B, S, 7] and error norms [B*S, 2] (see :meth:`ik`)."""
+        n_targets, n_seeds, _ = q.shape
+        err = err.reshape(n_targets, n_seeds, 2)
+        ok = _within(err, tol)
+        score = err[..., 0] / tol[0] + err[..., 1] / tol[1]
+        if q_seed is not None:
+            dist = (q - q_seed.to(q).reshape(n_targets, 1, N_ARM)).norm(dim=-1)
+            score = torch.where(ok, dist, score)
+        best = torch.where(ok, score, score + 1e9).argmin(-1)
+        rows = torch.arange(n_targets, device=q.device)
+        return IKResult(q=q[rows, best], pos_err=err[rows, best, 0], rot_err=err[rows, best, 1], success=ok[rows, best])
+
+
+@dataclass(frozen=True)
+class _IKOptions:
+    max_iters: int
+    tol: tuple[float, float]  # (m, rad)
+    damping: float
+    max_step: float
+    n_seeds: int
+
+
+def _within(err: Tensor, tol: tuple[float, float]) -> Tensor:
+    """Bool ``[...]``: error norms ``[..., 2]`` (m, rad) within ``tol``."""
+    return (err[..., 0] <= tol[0]) & (err[..., 1] <= tol[1])
+
+
+def _solved(err: Tensor, tol: tuple[float, float], n_seeds: int) -> Tensor:
+    """Bool ``[N]``, error norms ``[N, 2]`` in groups of ``n_seeds``: some row of the group is in ``tol``."""
+    return _within(err, tol).reshape(-1, n_seeds).any(-1).repeat_interleave(n_seeds)
+
+
+def _without_contact(urdf: str) -> str:
+    """The URDF without PyBullet's ``<contact>`` extension (kinematics does not need it, and the parser of
+    pytorch-kinematics prints a warning per element)."""
+    return re.sub(r"<contact>.*?</contact>", "", urdf, flags=re.DOTALL)

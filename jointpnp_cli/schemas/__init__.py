@@ -1,1 +1,0 @@
-"""Dataclass schemas of the config groups; :mod:`jointpnp_cli.config` composes and checks them."""
