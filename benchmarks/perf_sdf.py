@@ -55,7 +55,8 @@ Cloud = tuple[np.ndarray, np.ndarray]  # (points (N, 3) world, pose (4, 4) world
 def sensed_clouds(path: Path) -> tuple[list[Cloud], TablePlane]:
     """Per-object clouds and frames of the place table's objects, from the simulated cameras."""
     from jointpnp_cli.config.schema.root import Config
-    from jointpnp_cli.perception.sense import object_frame, sense
+    from jointpnp_cli.perception.object_frame import object_frame
+    from jointpnp_cli.perception.sense import sense
     from jointpnp_cli.scene.spec import load_scene
     from jointpnp_cli.sim.world import World
 

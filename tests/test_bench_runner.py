@@ -21,7 +21,7 @@ from jointpnp_cli.bench.runner import dask_client, run_grid, trial_grid, trial_s
 from jointpnp_cli.bench.scenes import suite_scenes
 from jointpnp_cli.bench.trials_csv import read_trials
 from jointpnp_cli.bench.worker import TrialTask, run_task
-from jointpnp_cli.cli.app import app
+from jointpnp_cli.cli.main import app
 from jointpnp_cli.config.compose import compose
 from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.config.schema.root import Config

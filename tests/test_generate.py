@@ -14,7 +14,6 @@ from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.scene.generate import (
     SUITES,
-    check_scene_physics,
     generate_scene,
     generate_suite,
     quickstart_scene,
@@ -23,6 +22,7 @@ from jointpnp_cli.scene.generate import (
 from jointpnp_cli.scene.layout import footprint, gap
 from jointpnp_cli.scene.objects import resolve_model
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, load_scene
+from jointpnp_cli.sim.check import check_scene_physics
 from jointpnp_cli.sim.world import World
 
 SCENES = REPO_ROOT / "scenes"
@@ -51,18 +51,18 @@ def _radius(obj: ObjectSpec) -> float:
 
 def test_same_seed_same_scenes_and_other_seed_other_scenes(cfg: Config) -> None:
     for suite in SUITES:
-        a = generate_suite(suite, 2, 11, cfg, check=False)
-        b = generate_suite(suite, 2, 11, cfg, check=False)
-        c = generate_suite(suite, 2, 12, cfg, check=False)
+        a = generate_suite(suite, 2, 11, cfg, check=None)
+        b = generate_suite(suite, 2, 11, cfg, check=None)
+        c = generate_suite(suite, 2, 12, cfg, check=None)
         assert [s.to_dict() for s in a] == [s.to_dict() for s in b]
         assert a[0].objects != c[0].objects
 
 
 def test_scene_k_does_not_depend_on_n(cfg: Config) -> None:
-    few = generate_suite("unreachable_target", 2, 3, cfg, check=False)
-    more = generate_suite("unreachable_target", 5, 3, cfg, check=False)
+    few = generate_suite("unreachable_target", 2, 3, cfg, check=None)
+    more = generate_suite("unreachable_target", 5, 3, cfg, check=None)
     assert [s.to_dict() for s in few] == [s.to_dict() for s in more[:2]]
-    assert generate_scene("clutter_pack", 4, 3, cfg, check=False) == generate_suite("clutter_pack", 5, 3, cfg, False)[4]
+    assert generate_scene("clutter_pack", 4, 3, cfg, check=None) == generate_suite("clutter_pack", 5, 3, cfg, None)[4]
 
 
 def test_unknown_suite_is_an_input_error(cfg: Config) -> None:
@@ -71,7 +71,7 @@ def test_unknown_suite_is_an_input_error(cfg: Config) -> None:
 
 
 def test_written_scenes_load_back_unchanged(cfg: Config, tmp_path: Path) -> None:
-    scenes = [*generate_suite("clutter_pack", 2, 5, cfg, check=False), quickstart_scene(cfg)]
+    scenes = [*generate_suite("clutter_pack", 2, 5, cfg, check=None), quickstart_scene(cfg)]
     paths = write_suite(scenes, tmp_path)
     assert [load_scene(p).to_dict() for p in paths] == [s.to_dict() for s in scenes]
 
@@ -81,7 +81,7 @@ def test_written_scenes_load_back_unchanged(cfg: Config, tmp_path: Path) -> None
 
 def test_unreachable_target_protocol(cfg: Config) -> None:
     sc = cfg.scenes.unreachable_target
-    scenes = generate_suite("unreachable_target", None, cfg.scenes.seed, cfg, check=False)
+    scenes = generate_suite("unreachable_target", None, cfg.scenes.seed, cfg, check=None)
     assert len(scenes) == 30
     combos = {(s.pick.model, s.level) for s in scenes}
     assert len(combos) == 30 and {lv for _, lv in combos} == set(sc.clutter_levels)
@@ -98,7 +98,7 @@ def test_unreachable_target_protocol(cfg: Config) -> None:
 
 def test_clutter_pack_protocol(cfg: Config) -> None:
     sc = cfg.scenes.clutter_pack
-    scenes = generate_suite("clutter_pack", None, cfg.scenes.seed, cfg, check=False)
+    scenes = generate_suite("clutter_pack", None, cfg.scenes.seed, cfg, check=None)
     assert len(scenes) == 16
     for s in scenes:
         near = [o for o in s.objects if o.on == "pick_table" and o.role == "clutter"]
@@ -113,12 +113,12 @@ def test_clutter_pack_protocol(cfg: Config) -> None:
 
 
 def test_sequence_suites(cfg: Config) -> None:
-    for inline in generate_suite("inline", None, cfg.scenes.seed, cfg, check=False):
+    for inline in generate_suite("inline", None, cfg.scenes.seed, cfg, check=None):
         assert inline.task.cost == "inline" and len(inline.task.sequence) == 4
         assert all(resolve_model(o.model).category == "cup" for o in inline.pick_objects)
         line = inline.task.extra["line"]
         assert inline.table("place_table").contains(line["point"]) and isinstance(line["angle"], float)
-    for stack in generate_suite("stack", None, cfg.scenes.seed, cfg, check=False):
+    for stack in generate_suite("stack", None, cfg.scenes.seed, cfg, check=None):
         assert stack.task.cost == "stack" and len(stack.task.sequence) == 5
         assert all(resolve_model(o.model).category == "block" for o in stack.pick_objects)
         assert stack.table("place_table").contains(stack.task.extra["stack"]["xy"], margin=0.1)
@@ -138,7 +138,7 @@ def test_quickstart_is_easy(cfg: Config) -> None:
 @pytest.mark.parametrize("suite", SUITES)
 def test_generated_scenes_rest_without_overlap(cfg: Config, suite: str) -> None:
     """Scenes of another seed, checked independently of check_scene_physics: 0.5 s more of physics."""
-    for scene in generate_suite(suite, 2, 99, cfg):
+    for scene in generate_suite(suite, 2, 99, cfg, check_scene_physics):
         with World.build(scene, cfg, robot=False) as world:
             world.step(round(0.5 / cfg.sim.physics.time_step))
             assert world.interpenetrations() == [], scene.name
@@ -178,7 +178,7 @@ def test_committed_scenes_are_physically_valid_and_current(cfg: Config) -> None:
         scene = load_scene(path)
         assert check_scene_physics(scene, cfg) == [], path
         if scene.suite in SUITES:
-            fresh = generate_scene(scene.suite, scene.extra["index"], scene.seed, cfg)
+            fresh = generate_scene(scene.suite, scene.extra["index"], scene.seed, cfg, check_scene_physics)
             assert fresh.to_dict() == scene.to_dict(), f"{path} is stale: run write_committed()"
         else:
             assert quickstart_scene(cfg).to_dict() == scene.to_dict(), f"{path} is stale"

@@ -15,8 +15,10 @@ from jointpnp_cli.config import PhysicsConfig
 from jointpnp_cli.config.compose import compose
 from jointpnp_cli.geometry import tilt_angle
 from jointpnp_cli.scene.library import BUILTINS, MAX_PARTS, NOMINAL_EXTENTS, SUITE_RANDOM_URDFS
-from jointpnp_cli.scene.objects import check_model, model_mesh, resolve_model, spawn_object
+from jointpnp_cli.scene.meshes import model_mesh
+from jointpnp_cli.scene.objects import check_model, resolve_model
 from jointpnp_cli.scene.spec import parse_scene
+from jointpnp_cli.sim.bodies import spawn_object
 from jointpnp_cli.sim.world import World
 
 PYBULLET_MODELS = ["pybullet/random_urdfs/123", "pybullet/duck_vhacd.urdf", "pybullet/objects/mug.urdf"]

@@ -13,19 +13,12 @@ from scipy.spatial import cKDTree
 from jointpnp_cli.config import PerceptionConfig
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose, yaw_quat
-from jointpnp_cli.perception.sense import (
-    ObjectFrame,
-    Observation,
-    PointCloud,
-    SensingError,
-    clean_points,
-    footprint_yaw,
-    object_frame,
-    sense,
-    voxel_downsample,
-    voxelize,
-)
-from jointpnp_cli.scene.objects import model_mesh, resolve_model
+from jointpnp_cli.perception.cloud import PointCloud, SensingError, clean_points, voxel_downsample
+from jointpnp_cli.perception.object_frame import ObjectFrame, footprint_yaw, object_frame
+from jointpnp_cli.perception.sense import Observation, sense
+from jointpnp_cli.perception.voxels import voxelize
+from jointpnp_cli.scene.meshes import model_mesh
+from jointpnp_cli.scene.objects import resolve_model
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec, TargetSpec, TaskSpec
 from jointpnp_cli.sim.world import World
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from jointpnp_cli.cli.app import app
+from jointpnp_cli.cli.main import app
 from jointpnp_cli.config.compose import compose
 from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.trial.record import COLUMNS

@@ -20,7 +20,7 @@ from grasp_synthetic import box_voxels
 from scipy.spatial.transform import Rotation
 from typer.testing import CliRunner
 
-from jointpnp_cli.cli.app import app
+from jointpnp_cli.cli.main import app
 from jointpnp_cli.config import GraspDataConfig, GraspModelConfig, GraspTrainConfig
 from jointpnp_cli.config.compose import compose
 from jointpnp_cli.geometry import Pose

@@ -11,6 +11,7 @@ import pytest
 from pybullet_utils.bullet_client import BulletClient
 
 from jointpnp_cli.robot import iiwa7_reflex as robot
+from jointpnp_cli.robot import urdf
 
 FLAGS = pybullet.URDF_USE_INERTIA_FROM_FILE
 
@@ -40,8 +41,8 @@ def _rot(c: BulletClient, body: int, link: int) -> np.ndarray:
 
 
 def test_committed_urdfs_equal_generated() -> None:
-    assert robot.ARM_URDF.read_text() == robot.arm_urdf(), "run `python -m jointpnp_cli.robot.iiwa7_reflex`"
-    assert robot.HAND_URDF.read_text() == robot.hand_urdf(), "run `python -m jointpnp_cli.robot.iiwa7_reflex`"
+    assert robot.ARM_URDF.read_text() == urdf.arm_urdf(), "run `python -m jointpnp_cli.robot.urdf`"
+    assert robot.HAND_URDF.read_text() == urdf.hand_urdf(), "run `python -m jointpnp_cli.robot.urdf`"
 
 
 def test_arm_constants() -> None:
@@ -56,7 +57,7 @@ def test_arm_constants() -> None:
 def test_hand_constants() -> None:
     assert math.isclose(robot.SHELL_IN_FLANGE_Z, 0.065)
     assert math.isclose(robot.SHELL_IN_FLANGE_Z + robot.PALM_SURFACE_Z, 0.140)
-    assert robot.box_inertia(12.0, (1, 2, 3)) == pytest.approx((13.0, 10.0, 5.0))
+    assert urdf.box_inertia(12.0, (1, 2, 3)) == pytest.approx((13.0, 10.0, 5.0))
     assert robot.cylinder_inertia(12.0, 1.0, 2.0) == pytest.approx((7.0, 7.0, 6.0))
 
 
@@ -75,7 +76,7 @@ def test_arm_loads_with_names_limits_and_masses(client: BulletClient) -> None:
     assert masses == pytest.approx(robot.ARM_LINK_MASSES)
     hand_mass = sum(client.getDynamicsInfo(body, links[n])[0] for n in robot.HAND_LINKS)
     assert hand_mass == pytest.approx(0.9, abs=0.01)
-    assert client.getDynamicsInfo(body, links["shell"])[2] == pytest.approx(robot.box_inertia(0.6, robot.SHELL_SIZE))
+    assert client.getDynamicsInfo(body, links["shell"])[2] == pytest.approx(urdf.box_inertia(0.6, robot.SHELL_SIZE))
 
 
 @pytest.mark.sim

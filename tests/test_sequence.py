@@ -13,12 +13,13 @@ import pytest
 from typer.testing import CliRunner
 
 from jointpnp_cli.bench.runner import trial_seed
-from jointpnp_cli.cli.app import app
+from jointpnp_cli.cli.main import app
 from jointpnp_cli.config.compose import compose
 from jointpnp_cli.geometry import Pose, yaw_quat
 from jointpnp_cli.mapping.scene_model import SceneModel, agreement, box_points, field_values
 from jointpnp_cli.mapping.scene_sdf import SceneSDF, TablePlane, build_scene_sdf
-from jointpnp_cli.perception.sense import object_frame, sense
+from jointpnp_cli.perception.object_frame import object_frame
+from jointpnp_cli.perception.sense import sense
 from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.sim.world import World
 from jointpnp_cli.trial.record import TrialRecord

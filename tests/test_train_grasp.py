@@ -12,7 +12,7 @@ import torch
 from grasp_synthetic import synthetic_dataset
 from typer.testing import CliRunner
 
-from jointpnp_cli.cli.app import app
+from jointpnp_cli.cli.main import app
 from jointpnp_cli.config import GraspModelConfig, GraspTrainConfig
 from jointpnp_cli.geometry import euler_to_matrix_t
 from jointpnp_cli.grasp.check import mcnemar_p, summarize, wilson

@@ -15,6 +15,7 @@ from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.scene.spec import SceneSpec, load_scene, save_scene
+from jointpnp_cli.sim.check import check_scene_physics
 
 PAPER_SUITES = ("unreachable_target", "clutter_pack")
 
@@ -41,7 +42,7 @@ def suite_scenes(suite: str, n: int | None, cfg: Config, root: Path | None = Non
         if scene is not None:
             out.append((scene, "committed"))
         else:
-            out.append((generate_scene(suite, k, cfg.scenes.seed, cfg), "generated"))
+            out.append((generate_scene(suite, k, cfg.scenes.seed, cfg, check_scene_physics), "generated"))
     return out
 
 

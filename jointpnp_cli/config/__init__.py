@@ -34,6 +34,7 @@ from jointpnp_cli.config.schema.sim import (
 
 __all__ = [
     "CONF_DIR",
+    "REPO_ROOT",
     "CameraConfig",
     "ClutterPackSuite",
     "Config",
@@ -49,7 +50,6 @@ __all__ = [
     "PhysicsConfig",
     "PipelineConfig",
     "PlanningConfig",
-    "REPO_ROOT",
     "RenderConfig",
     "RobotConfig",
     "SDFConfig",

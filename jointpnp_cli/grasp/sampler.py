@@ -30,7 +30,7 @@ from scipy.spatial.transform import Rotation
 from jointpnp_cli.config import GraspDataConfig
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.grasp.config_space import PRESHAPE_MAX, GraspConfig
-from jointpnp_cli.perception.sense import ObjectFrame
+from jointpnp_cli.perception.object_frame import ObjectFrame
 from jointpnp_cli.robot import iiwa7_reflex as robot
 
 # Grasp centre (between thumb and fingers, on the palm surface) along palm z from the palm origin (m), at the

@@ -30,7 +30,8 @@ from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose, quat_to_matrix
 from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.grasp.splits import GraspObject
-from jointpnp_cli.perception.sense import Observation, SensingError, sense
+from jointpnp_cli.perception.cloud import SensingError
+from jointpnp_cli.perception.sense import Observation, sense
 from jointpnp_cli.scene.generate import PICK_TABLE
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TargetSpec, TaskSpec
 from jointpnp_cli.sim.hand import FloatingHand

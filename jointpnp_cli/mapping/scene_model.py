@@ -28,7 +28,8 @@ from jointpnp_cli.config.device import torch_device
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.mapping.scene_sdf import SceneSDF, TablePlane, observed_scene_sdf
 from jointpnp_cli.mapping.sdf_grid import build_object_sdf
-from jointpnp_cli.perception.sense import Observation, object_frame
+from jointpnp_cli.perception.object_frame import object_frame
+from jointpnp_cli.perception.sense import Observation
 from jointpnp_cli.scene.spec import SceneSpec
 
 

@@ -26,7 +26,8 @@ from torch.autograd.function import once_differentiable
 from jointpnp_cli.config import SDFConfig
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.mapping.sdf_grid import PoseLike, SDFGrid, as_matrix, build_object_sdf, normaliser, sample_inside
-from jointpnp_cli.perception.sense import Observation, object_frame
+from jointpnp_cli.perception.object_frame import object_frame
+from jointpnp_cli.perception.sense import Observation
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,8 @@ from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.mapping.scene_model import SceneModel, Surroundings
 from jointpnp_cli.mapping.scene_sdf import SceneSDF, TablePlane
 from jointpnp_cli.mapping.sdf_grid import SDFGrid, build_object_sdf
-from jointpnp_cli.perception.sense import Observation, voxel_downsample
+from jointpnp_cli.perception.cloud import voxel_downsample
+from jointpnp_cli.perception.sense import Observation
 from jointpnp_cli.planning.costs import PlacementTask, from_scene
 from jointpnp_cli.planning.problem import PlanScene
 from jointpnp_cli.scene.spec import SceneSpec

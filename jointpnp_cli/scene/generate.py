@@ -27,15 +27,12 @@ from jointpnp_cli.scene.layout import Placed, in_band, next_to, place, within
 from jointpnp_cli.scene.library import SUITE_RANDOM_URDFS
 from jointpnp_cli.scene.objects import resolve_model
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec, TargetSpec, TaskSpec, save_scene
-from jointpnp_cli.sim.check import check_scene_physics
 
 __all__ = [
     "SUITES",
-    "check_scene_physics",
     "generate_scene",
     "generate_suite",
     "quickstart_scene",
-    "write_committed",
     "write_suite",
 ]
 
@@ -43,6 +40,7 @@ SUITES = ("unreachable_target", "clutter_pack", "inline", "stack")
 PICK_TABLE = TableSpec("pick_table", (0.55, -0.45), (0.60, 0.50))
 PLACE_TABLE = TableSpec("place_table", (0.70, 0.45), (0.80, 0.60))
 TABLES = (PICK_TABLE, PLACE_TABLE)
+PhysicsCheck = Callable[[SceneSpec, Config], list[str]]  # problems of a built scene; empty when valid
 MAX_ATTEMPTS = 50  # layouts drawn per scene before giving up
 
 
@@ -87,21 +85,25 @@ def scene_rng(suite: str, seed: int, k: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(zlib.crc32(suite.encode()), k)))
 
 
-def generate_suite(suite: str, n: int | None, seed: int, cfg: Config, check: bool = True) -> list[SceneSpec]:
-    """Scenes 0 … n−1 of ``suite`` (``n`` None: the suite's ``n_scenes`` in ``cfg.scenes``)."""
+def generate_suite(
+    suite: str, n: int | None, seed: int, cfg: Config, check: PhysicsCheck | None = None
+) -> list[SceneSpec]:
+    """Scenes 0 … n−1 of ``suite`` (``n`` None: the suite's ``n_scenes`` in ``cfg.scenes``); ``check``: see
+    :func:`generate_scene`."""
     if suite not in SUITES:
         raise InputError.single("--suite", "suite", "one of " + ", ".join(SUITES), suite)
     count = getattr(cfg.scenes, suite).n_scenes if n is None else n
     return [generate_scene(suite, k, seed, cfg, check) for k in range(count)]
 
 
-def generate_scene(suite: str, k: int, seed: int, cfg: Config, check: bool = True) -> SceneSpec:
-    """Scene ``k`` of ``suite``; with ``check``, only a layout that passes :func:`check_scene_physics`."""
+def generate_scene(suite: str, k: int, seed: int, cfg: Config, check: PhysicsCheck | None = None) -> SceneSpec:
+    """Scene ``k`` of ``suite``; with ``check`` (the simulator's physical validity check, e.g.
+    :func:`jointpnp_cli.sim.check.check_scene_physics`), only a layout for which it finds no problem."""
     rng = scene_rng(suite, seed, k)
     build = _BUILDERS[suite]
     for _ in range(MAX_ATTEMPTS):
         scene = build(rng, k, seed, cfg)
-        if scene is not None and not (check and check_scene_physics(scene, cfg)):
+        if scene is not None and not (check is not None and check(scene, cfg)):
             return scene
     raise RuntimeError(f"no valid layout for scene {k} of {suite} in {MAX_ATTEMPTS} attempts")
 
@@ -112,23 +114,6 @@ def write_suite(scenes: Sequence[SceneSpec], out_dir: str | Path) -> list[Path]:
     for scene, path in zip(scenes, paths, strict=True):
         save_scene(scene, path)
     return paths
-
-
-def write_committed(root: str | Path | None = None, cfg: Config | None = None) -> list[Path]:
-    """(Re)write the committed scenes: ``<root>/<suite>/*.yaml`` at each suite's default size and seed
-    (``cfg.scenes``), and ``<root>/examples/quickstart.yaml``. ``root`` defaults to the repo's ``scenes/``::
-
-        python -c "from jointpnp_cli.scene.generate import write_committed; write_committed()"
-    """
-    from jointpnp_cli.config.compose import compose
-    from jointpnp_cli.config.paths import REPO_ROOT
-
-    cfg = cfg or compose()
-    folder = Path(root) if root is not None else REPO_ROOT / "scenes"
-    paths = []
-    for suite in SUITES:
-        paths += write_suite(generate_suite(suite, None, cfg.scenes.seed, cfg), folder / suite)
-    return paths + write_suite([quickstart_scene(cfg)], folder / "examples")
 
 
 def quickstart_scene(cfg: Config) -> SceneSpec:

@@ -31,17 +31,12 @@ from jointpnp_cli.errors import InputError
 from jointpnp_cli.geometry import quat_to_matrix, yaw_quat
 from jointpnp_cli.scene import external
 from jointpnp_cli.scene.library import BUILTINS, MAX_PARTS, Part, Vec3
-from jointpnp_cli.sim.bodies import apply_dynamics, model_mesh, part_mesh, spawn_object
 
 __all__ = [
     "BUILTINS",
     "ObjectModel",
-    "apply_dynamics",
     "check_model",
-    "model_mesh",
-    "part_mesh",
     "resolve_model",
-    "spawn_object",
 ]
 
 HULL_MARGIN = 0.001  # m: PyBullet's collision margin around convex-hull (mesh) shapes

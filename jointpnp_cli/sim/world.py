@@ -17,8 +17,9 @@ from jointpnp_cli.config import PhysicsConfig
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.scene.bullet import BulletClient, connect, pybullet
-from jointpnp_cli.scene.objects import resolve_model, spawn_object
+from jointpnp_cli.scene.objects import resolve_model
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec
+from jointpnp_cli.sim.bodies import spawn_object
 
 FLOOR_Z = -0.75  # m: the floor under the tables; an object below the table tops has fallen
 TABLE_RGBA = (0.72, 0.58, 0.42, 1.0)

@@ -17,8 +17,16 @@ and the likelihoods are the mean over the steps (0 for a failed one).
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
 from typing import Any
+
+from jointpnp_cli.execution.outcome import Outcome
+from jointpnp_cli.execution.record import Execution
+from jointpnp_cli.mapping.scene_model import Agreement
+from jointpnp_cli.motion.pick_place import MotionFailure
+from jointpnp_cli.motion.trajectory import PickPlaceMotion
+from jointpnp_cli.planning.result import PickPlacePlan
 
 STATUSES = ("ok", "plan_failed", "motion_failed", "exec_failed", "timeout", "error")
 
@@ -90,3 +98,21 @@ class TrialRecord:
 
 
 COLUMNS: tuple[str, ...] = tuple(f.name for f in fields(TrialRecord))
+
+
+@dataclass
+class Trial:
+    """Everything one trial (or one step of a sequence) produced (``record`` is the CSV row). A sequence's trial
+    has its ``steps``, each a :class:`Trial` of one object with the model ``check`` made after it; its plan,
+    motion and outcome fields are the last step's."""
+
+    record: TrialRecord
+    plan: PickPlacePlan | None = None
+    motion: PickPlaceMotion | None = None
+    motion_failures: list[MotionFailure] = field(default_factory=list)
+    execution: Execution | None = None
+    outcome: Outcome | None = None
+    files: list[Path] = field(default_factory=list)
+    steps: list[Trial] = field(default_factory=list)
+    check: Agreement | None = None
+    pick: str = ""

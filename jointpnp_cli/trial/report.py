@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any
 from jointpnp_cli.planning.result import PickPlacePlan
 
 if TYPE_CHECKING:
-    from jointpnp_cli.trial.run import Trial
+    from jointpnp_cli.trial.record import Trial
 
 
 # ----------------------------------------------------------------------------- outcome.json

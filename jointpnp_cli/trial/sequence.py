@@ -16,7 +16,13 @@ from typing import Any
 
 import numpy as np
 
-from jointpnp_cli.trial.record import TrialRecord
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.mapping.scene_model import SceneModel, agreement
+from jointpnp_cli.scene.spec import SceneSpec
+from jointpnp_cli.sim.world import World
+from jointpnp_cli.trial.record import Trial, TrialRecord
+from jointpnp_cli.trial.stages import plan_to_outcome, sense_step, with_times
+from jointpnp_cli.viz.scene import render_scene
 
 SUMMED = ("iterations", "knocked_over", "plans_tried")
 TIMES = ("sdf_time_s", "init_time_s", "solve_time_s", "plan_time_s", "motion_time_s", "exec_time_s")
@@ -78,3 +84,46 @@ def write_strip(step_files: Sequence[Sequence[Path]], out: Path, name: str = "fi
         x += im.width
     strip.save(out)
     return [out]
+
+
+def run_sequence(
+    world: World, scene: SceneSpec, picks: list[str], method: str, cfg: Config, seed: int, out_dir: Path | None,
+    result: Trial,
+) -> None:  # fmt: skip
+    """The steps of a sequence task, one per object of ``picks``, until one fails; fills ``result.steps``."""
+    rng = np.random.default_rng(seed)
+    model: SceneModel | None = None
+    moved: tuple[str, float] | None = None  # the last placed object and its model update's seconds
+    for k, name in enumerate(picks):
+        step = Trial(replace(result.record, seed=seed + k), pick=name)
+        result.steps.append(step)
+        step_dir = None if out_dir is None else out_dir / "steps" / f"{k + 1}_{name}"
+        times: dict[str, float] = {}
+        obs = sense_step(world, cfg, rng, name, step, times)
+        if obs is None:
+            break
+        if model is None:
+            model = SceneModel.from_observation(scene, obs, cfg)
+        elif moved is not None:
+            result.steps[-2].check = agreement(model, obs, moved[0], cfg, moved[1])
+        around = model.surroundings(name)
+        plan_to_outcome(world, scene, obs, method, cfg, seed + k, step_dir, step, times, around)
+        step.record = with_times(step.record, times)
+        if not step.record.place_success or step.execution is None:
+            break
+        before = step.execution.start_poses[name].matrix()
+        moved = (name, model.move(name, world.object_pose(name).matrix() @ np.linalg.inv(before)))
+        model.placed.append(name)
+    if moved is not None and model is not None and moved[0] == picks[-1]:
+        final = sense_step(world, cfg, rng, picks[-1], None, {})
+        if final is not None:
+            result.steps[-1].check = agreement(model, final, moved[0], cfg, moved[1])
+    last = result.steps[-1]
+    result.plan, result.motion, result.motion_failures = last.plan, last.motion, last.motion_failures
+    result.execution, result.outcome = last.execution, last.outcome
+    result.record = sequence_record(result.record, [s.record for s in result.steps], len(picks))
+    for s in result.steps:
+        result.files += s.files
+    if out_dir is not None:
+        result.files.append(render_scene(world, cfg, out_dir / "final.png"))
+        result.files += write_strip([s.files for s in result.steps], out_dir / "strip.png")

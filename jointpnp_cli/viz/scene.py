@@ -22,7 +22,8 @@ from jointpnp_cli.sim.camera import Camera, DepthFrame, capture
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-    from jointpnp_cli.perception.sense import Observation, VoxelGrid
+    from jointpnp_cli.perception.sense import Observation
+    from jointpnp_cli.perception.voxels import VoxelGrid
     from jointpnp_cli.scene.spec import SceneSpec
 
 Z_O_COLOUR = "#ff7f0e"

@@ -1,0 +1,102 @@
+"""TODO-DOC"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+
+from jointpnp_cli.cli.app import Overrides, app, handles_input_errors, out, quiet_pybullet
+from jointpnp_cli.config.compose import compose
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.scene.spec import SceneSpec, load_scene
+
+
+def plan_scene_file(
+    scene_path: Path,
+    method: str | None,
+    execute: bool,
+    out_dir: Path | None,
+    overrides: list[str],
+    console: Console,
+    gui: bool = False,
+) -> int:
+    """`pnp plan`: plan one scene (and by default execute it), print the summary, write the files.
+
+    Returns the exit code: planning only, 0 with a feasible plan and 1 without; executed, 0 when the object was
+    grasped and placed, 1 otherwise (the failing stage and its reason are printed)."""
+    from jointpnp_cli.planning.methods.registry import get_method
+    from jointpnp_cli.trial.plan_only import default_out_dir
+
+    cfg = compose(overrides + (["sim.gui=true"] if gui else []))
+    scene = load_scene(scene_path)
+    name = method or cfg.planning.method
+    get_method(name)
+    folder = out_dir or default_out_dir(scene)
+    return (_plan_and_execute if execute else _plan_only)(scene, name, cfg, folder, console)
+
+
+def _plan_only(scene: SceneSpec, method: str, cfg: Config, folder: Path, console: Console) -> int:
+    from jointpnp_cli.perception.cloud import SensingError
+    from jointpnp_cli.trial.plan_only import run_plan
+    from jointpnp_cli.trial.report import print_summary
+
+    try:
+        result, paths = run_plan(scene, method, cfg, folder)
+    except SensingError as exc:
+        console.print(f"[bold red]no plan[/]: sensing failed: {exc}", highlight=False)
+        return 1
+    print_summary(result, console)
+    for path in paths:
+        console.print(f"wrote {path}")
+    if not result.feasible:
+        console.print(f"[bold red]no feasible plan[/] ({result.status}): {result.reason}", highlight=False)
+        return 1
+    return 0
+
+
+def _plan_and_execute(scene: SceneSpec, method: str, cfg: Config, folder: Path, console: Console) -> int:
+    from jointpnp_cli.trial.report import print_outcome, print_summary
+    from jointpnp_cli.trial.run import trial
+
+    with console.status(f"planning and executing {scene.name} with {method} …"):
+        result = trial(scene, method, cfg, cfg.seed, folder)
+    if result.plan is not None:
+        print_summary(result.plan, console)
+    print_outcome(result, console)
+    for path in result.files:
+        console.print(f"wrote {path}")
+    rec = result.record
+    if not (rec.grasp_success and rec.place_success):
+        console.print(f"[bold red]failed[/] at {rec.failure_stage}: {rec.failure_reason}", highlight=False)
+        return 1
+    return 0
+
+
+@app.command("plan")
+@handles_input_errors
+def plan(
+    scene: Annotated[Path, typer.Argument(help="Scene YAML file")],
+    method: Annotated[str | None, typer.Option(help="joint, sequential or sampling (default: planning.method)")] = None,
+    execute: Annotated[
+        bool, typer.Option(help="Execute the plan in PyBullet (OMPL motions, physics); --no-execute plans only")
+    ] = True,
+    out_dir: Annotated[
+        Path | None,
+        typer.Option("--out", help="Folder for plan.json, outcome.json, pictures (default: results/plan/...)"),
+    ] = None,
+    gui: Annotated[bool, typer.Option(help="Show PyBullet's window while executing (needs a display)")] = False,
+    overrides: Overrides = None,
+) -> None:
+    """Plan one pick and place and execute it in PyBullet: sense, SDF, grasp model, the method's optimisation,
+    OMPL motions, physical execution; write plan.json, outcome.json and pictures (scene, grasp, place, final).
+
+    Exit 0 when the object was grasped and placed (with --no-execute: when a feasible plan was found), 1 when a
+    stage failed (the stage and its reason are printed), 2 on bad input.
+    """
+    quiet_pybullet()
+    code = plan_scene_file(scene, method, execute, out_dir, overrides or [], out, gui)
+    if code:
+        raise typer.Exit(code)

@@ -1,0 +1,19 @@
+"""TODO-DOC"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from jointpnp_cli.cli.app import app, handles_input_errors, out
+
+
+@app.command("report")
+@handles_input_errors
+def report(run_dir: Annotated[Path, typer.Argument(help="A benchmark run folder (with trials.csv)")]) -> None:
+    """Write summary.csv, summary.md (Wilson intervals, McNemar tests, the paper's numbers) and plots/."""
+    from jointpnp_cli.bench.command import report as write_report
+
+    write_report(run_dir, out)

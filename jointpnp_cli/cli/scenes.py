@@ -1,0 +1,124 @@
+"""TODO-DOC"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from jointpnp_cli.cli.app import Overrides, handles_input_errors, out, quiet_pybullet, scenes_app
+from jointpnp_cli.config.compose import compose
+from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.errors import InputError, Problem
+from jointpnp_cli.scene.generate import SUITES, generate_suite, quickstart_scene, write_suite
+from jointpnp_cli.scene.spec import load_scene, save_scene
+from jointpnp_cli.sim.check import check_scene_physics
+
+
+def generate_scenes(
+    suite: str, n: int | None, seed: int | None, out_dir: Path | None, overrides: list[str], console: Console
+) -> list[Path]:
+    """`pnp scenes generate`: write a suite's scenes; returns the files written."""
+    from jointpnp_cli.scene.generate import SUITES, generate_suite, quickstart_scene
+
+    cfg = compose(overrides)
+    if suite not in (*SUITES, "quickstart"):
+        raise InputError.single("--suite", "suite", "one of " + ", ".join((*SUITES, "quickstart")), suite)
+    if n is not None and n < 1:
+        raise InputError.single("--n", "n", "a positive number of scenes", str(n))
+    start = time.perf_counter()
+    if suite == "quickstart":
+        scenes = [quickstart_scene(cfg)]
+        folder = out_dir or REPO_ROOT / "scenes" / "examples"
+    else:
+        scenes = generate_suite(suite, n, cfg.scenes.seed if seed is None else seed, cfg, check_scene_physics)
+        folder = out_dir or REPO_ROOT / "scenes" / suite
+    paths = []
+    for scene in scenes:
+        path = folder / f"{scene.name}.yaml"
+        save_scene(scene, path)
+        paths.append(path)
+    console.print(f"wrote {len(paths)} scenes to {folder} in {time.perf_counter() - start:.1f} s")
+    return paths
+
+
+def scene_files(paths: list[Path]) -> list[Path]:
+    """Expand folders into the scene YAML files below them (sorted)."""
+    files: list[Path] = []
+    for path in paths:
+        if path.is_dir():
+            files.extend(sorted(path.rglob("*.yaml")))
+        elif path.exists():
+            files.append(path)
+        else:
+            raise InputError.single(str(path), "path", "an existing scene file or folder", "not found")
+    return files
+
+
+def check_scenes(paths: list[Path], physics: bool, overrides: list[str], console: Console) -> None:
+    """`pnp scenes check`: every problem of every file; raises :class:`InputError` if any."""
+
+    cfg = compose(overrides)
+    files = scene_files(paths)
+    problems: list[Problem] = []
+    table = Table("scene", "objects", "result", title=f"{len(files)} scene files")
+    for path in files:
+        try:
+            scene = load_scene(path)
+        except InputError as exc:
+            problems.extend(exc.problems)
+            table.add_row(str(path), "-", "[red]invalid[/]")
+            continue
+        found = check_scene_physics(scene, cfg) if physics else []
+        problems.extend(Problem(str(path), "physics", "a scene that rests without overlap", f) for f in found)
+        table.add_row(str(path), str(len(scene.objects)), "[red]unstable[/]" if found else "[green]ok[/]")
+    console.print(table)
+    if problems:
+        raise InputError(problems)
+
+
+@scenes_app.command("generate")
+@handles_input_errors
+def scenes_generate(
+    suite: Annotated[str, typer.Option(help="Suite: unreachable_target, clutter_pack, inline, stack, quickstart")],
+    n: Annotated[int | None, typer.Option(help="Number of scenes (default: the suite's size in the config)")] = None,
+    seed: Annotated[int | None, typer.Option(help="Suite seed (default: scenes.seed of the config)")] = None,
+    out_dir: Annotated[Path | None, typer.Option("--out", help="Folder to write (default: scenes/<suite>)")] = None,
+    overrides: Overrides = None,
+) -> None:
+    """Generate a suite of physically valid scenes from a seed and write them as YAML."""
+    generate_scenes(suite, n, seed, out_dir, overrides or [], out)
+
+
+@scenes_app.command("check")
+@handles_input_errors
+def scenes_check(
+    args: Annotated[list[str], typer.Argument(help="Scene files or folders (searched recursively), then overrides")],
+    physics: Annotated[bool, typer.Option(help="Also build each scene in PyBullet and check that it rests")] = True,
+) -> None:
+    """Validate scene files: schema, references, models; with --physics, that they rest without overlap."""
+    quiet_pybullet()
+    paths = [Path(a) for a in args if "=" not in a]
+    check_scenes(paths, physics, [a for a in args if "=" in a], out)
+
+
+def write_committed(root: str | Path | None = None, cfg: Config | None = None) -> list[Path]:
+    """(Re)write the committed scenes: ``<root>/<suite>/*.yaml`` at each suite's default size and seed
+    (``cfg.scenes``), and ``<root>/examples/quickstart.yaml``. ``root`` defaults to the repo's ``scenes/``::
+
+        python -c "from jointpnp_cli.cli.scenes import write_committed; write_committed()"
+    """
+    from jointpnp_cli.config.compose import compose
+    from jointpnp_cli.config.paths import REPO_ROOT
+
+    cfg = cfg or compose()
+    folder = Path(root) if root is not None else REPO_ROOT / "scenes"
+    paths = []
+    for suite in SUITES:
+        paths += write_suite(generate_suite(suite, None, cfg.scenes.seed, cfg, check_scene_physics), folder / suite)
+    return paths + write_suite([quickstart_scene(cfg)], folder / "examples")
