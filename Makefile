@@ -44,6 +44,7 @@ lint: install
 	$(VENV)/bin/ruff check jointpnp_cli tests benchmarks
 	$(VENV)/bin/ruff format --check jointpnp_cli tests benchmarks
 	$(VENV)/bin/mypy jointpnp_cli
+	$(VENV)/bin/lint-imports
 
 format: install
 	$(VENV)/bin/ruff format jointpnp_cli tests benchmarks

@@ -13,7 +13,7 @@ the scene's ``extra["fake"]`` asks:
 * ``other_scene``: return a record that names another scene.
 
 Never use it to produce benchmark numbers. The runner imports it by path (``bench_fake_trial:run_trial``);
-pytest puts ``tests/`` on ``sys.path`` and the workers inherit it.
+pytest puts ``tests/`` on ``sys.path`` (``pythonpath`` in pyproject.toml) and the workers inherit it.
 """
 
 from __future__ import annotations

@@ -19,7 +19,7 @@ from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.trial.plan_only import plan_scene
 
 pytestmark = pytest.mark.sim
-QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"
+QUICKSTART = Path(__file__).resolve().parents[2] / "scenes" / "examples" / "quickstart.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -32,8 +32,7 @@ def quickstart():
         obs = sense(world, cfg, np.random.default_rng(cfg.seed))  # the same views the planner saw
     finally:
         world.close()
-    if not plan.feasible:
-        pytest.skip(f"the quickstart plan is not feasible ({plan.status}: {plan.reason})")
+    assert plan.feasible, f"the quickstart plan is not feasible ({plan.status}: {plan.reason})"
     return scene, cfg, plan, obs
 
 

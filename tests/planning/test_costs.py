@@ -16,7 +16,7 @@ from jointpnp_cli.planning.smooth import softmax, softmin
 from jointpnp_cli.planning.solver import FunctionProblem, solve
 from jointpnp_cli.scene.spec import load_scene
 
-SCENES = Path(__file__).resolve().parents[1] / "scenes"
+SCENES = Path(__file__).resolve().parents[2] / "scenes"
 F64 = torch.float64
 
 TASKS = {

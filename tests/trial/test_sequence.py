@@ -25,10 +25,10 @@ from jointpnp_cli.sim.world import World
 from jointpnp_cli.trial.record import TrialRecord
 from jointpnp_cli.trial.sequence import sequence_record
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 INLINE = REPO / "scenes" / "inline" / "inline_000.yaml"
 STACK = REPO / "scenes" / "stack" / "stack_000.yaml"
-STOP = Path(__file__).parent / "data" / "sequence_stop.yaml"
+STOP = Path(__file__).parents[1] / "data" / "sequence_stop.yaml"
 runner = CliRunner()
 
 

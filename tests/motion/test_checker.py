@@ -1,6 +1,6 @@
 """Motion planning (``jointpnp_cli.motion.pick_place``, ``jointpnp_cli.motion.checker``): the perceived-world checker, free
 OMPL paths re-checked densely by independent code, typed failures within the time budget, the orientation-held
-transfer, straight segments and the carried object (the whole pick and place: ``test_motion_pick_place.py``)."""
+transfer, straight segments and the carried object (the whole pick and place: ``test_pick_place.py``)."""
 
 from __future__ import annotations
 
@@ -24,7 +24,7 @@ from jointpnp_cli.scene.bullet import connect, pybullet
 from jointpnp_cli.scene.spec import TableSpec
 
 pytestmark = pytest.mark.sim
-QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"
+QUICKSTART = Path(__file__).resolve().parents[2] / "scenes" / "examples" / "quickstart.yaml"
 MARGIN = 0.005
 CORNERS = np.array(list(itertools.product((-0.5, 0.5), repeat=3)))
 Q_LEFT = np.array([-0.8, 0.9, 0.0, -1.2, 0.0, 1.0, 0.0])  # palm low in front, to the right (y < 0)

@@ -22,8 +22,8 @@ from jointpnp_cli.bench.stats import wilson_interval
 from jointpnp_cli.bench.trials_csv import read_trials
 from jointpnp_cli.errors import InputError
 
-FIXTURE = Path(__file__).parent / "data" / "trials_fixture.csv"
-SEQUENCE_FIXTURE = Path(__file__).parent / "data" / "trials_sequence_fixture.csv"
+FIXTURE = Path(__file__).parents[1] / "data" / "trials_fixture.csv"
+SEQUENCE_FIXTURE = Path(__file__).parents[1] / "data" / "trials_sequence_fixture.csv"
 QUIET = Console(quiet=True)
 PLOTS = ("success.png", "likelihood.png", "runtime.png", "executions.png")
 

@@ -16,7 +16,7 @@ from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.trial.record import COLUMNS
 from jointpnp_cli.trial.run import trial
 
-QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"
+QUICKSTART = Path(__file__).resolve().parents[2] / "scenes" / "examples" / "quickstart.yaml"
 SMALL = ["sim.render.width=320", "sim.render.height=240"]
 PICTURES = ("scene.png", "grasp.png", "place.png", "final.png")
 runner = CliRunner()

@@ -12,7 +12,7 @@ from jointpnp_cli.cli.main import app
 from jointpnp_cli.scene.spec import dump_yaml, read_yaml
 
 runner = CliRunner()
-QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"
+QUICKSTART = Path(__file__).resolve().parents[2] / "scenes" / "examples" / "quickstart.yaml"
 
 
 def test_help_lists_commands() -> None:

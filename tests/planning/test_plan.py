@@ -31,7 +31,7 @@ from jointpnp_cli.robot import iiwa7_reflex as robot
 from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.sim.world import World
 
-QUICKSTART = Path(__file__).resolve().parents[1] / "scenes" / "examples" / "quickstart.yaml"
+QUICKSTART = Path(__file__).resolve().parents[2] / "scenes" / "examples" / "quickstart.yaml"
 PENETRATION = 0.005  # m
 runner = CliRunner()
 FAST = ["planning.n_inits=4", "planning.sampling_n=150", "planning.sampling_grasps=15", "planning.sampling_refine=2",
