@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""`pnp train-grasp`: simulate grasps, train and check the grasp model (:mod:`jointpnp_cli.grasp.command`)."""
 
 from __future__ import annotations
 
@@ -22,5 +22,7 @@ def train_grasp(
     overrides: Overrides = None,
 ) -> None:
     """Simulate grasps, train the voxel grasp classifier and MDN prior, evaluate them, write the checkpoint."""
+    from jointpnp_cli.grasp.command import train_grasp as run
+
     quiet_pybullet()
-    train_grasp(out_dir, quick, workers, skip_data, overrides or [], out)
+    run(out_dir, quick, workers, skip_data, overrides or [], out)
