@@ -1,4 +1,5 @@
-"""TODO-DOC"""
+"""The benchmark's aggregates from ``trials.csv`` rows: per suite × method summaries (Wilson intervals), sequence
+steps, the paired rows of joint against each baseline, failure counts."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ from typing import Any
 
 from jointpnp_cli.bench.stats import PairedTest, Spread, paired_test, spread, wilson_interval
 from jointpnp_cli.planning.methods.registry import METHOD_NAMES
-from jointpnp_cli.trial.record import TrialRecord
+from jointpnp_cli.trial.record import TrialRecord, TrialStatus
 
 REFERENCE = "joint"
 
@@ -171,8 +172,8 @@ def summarize_method(
         likelihood_mean=sum(likelihood) / len(rows) if rows else math.nan,
         plan=spread(r.plan_time_s for r in rows),
         total=spread(r.total_time_s for r in rows),
-        n_timeout=sum(r.status == "timeout" for r in rows),
-        n_error=sum(r.status == "error" for r in rows),
+        n_timeout=sum(r.status == TrialStatus.TIMEOUT for r in rows),
+        n_error=sum(r.status == TrialStatus.ERROR for r in rows),
         steps=summarize_steps(rows, lengths),
     )
 

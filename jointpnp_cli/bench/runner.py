@@ -30,7 +30,7 @@ from jointpnp_cli.bench.trials_csv import Key, TrialWriter, read_trials
 from jointpnp_cli.bench.worker import TrialTask, failure_record, run_task
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.scene.spec import SceneSpec
-from jointpnp_cli.trial.record import TrialRecord
+from jointpnp_cli.trial.record import TrialRecord, TrialStatus
 
 # A LocalCluster that can run a trial per child process and turns a dead worker straight into an error:
 #  - daemon False: workers may start child processes (the forkserver of bench.worker);
@@ -127,7 +127,7 @@ class Tally:
     def add(self, record: TrialRecord) -> None:
         self.done[record.method] = self.done.get(record.method, 0) + 1
         self.placed[record.method] = self.placed.get(record.method, 0) + int(record.place_success)
-        self.failed_runs += record.status in ("timeout", "error")
+        self.failed_runs += record.status in (TrialStatus.TIMEOUT, TrialStatus.ERROR)
 
     def text(self) -> str:
         rates = [f"{m} {self.placed[m]}/{self.done[m]} placed" for m in self.order if m in self.done]
@@ -150,7 +150,7 @@ def _progress(console: Console) -> Progress:
 
 
 def _line(record: TrialRecord, k: int, total: int, tally: Tally) -> str:
-    if record.status == "ok" or record.grasp_success:
+    if record.status == TrialStatus.OK or record.grasp_success:
         what = "placed" if record.place_success else ("grasped, not placed" if record.grasp_success else "not grasped")
     else:
         what = record.status
@@ -177,11 +177,11 @@ def _outcome(future: Any, task: TrialTask) -> TrialRecord:
     try:
         record = future.result()
     except KilledWorker:
-        return failure_record(task, "error", WORKER_DIED)
+        return failure_record(task, TrialStatus.ERROR, WORKER_DIED)
     except Exception as exc:  # run_task failed on the worker (not the trial itself): still a row
-        return failure_record(task, "error", f"task_failed: {type(exc).__name__}: {exc}"[:160])
+        return failure_record(task, TrialStatus.ERROR, f"task_failed: {type(exc).__name__}: {exc}"[:160])
     if not isinstance(record, TrialRecord) or record.key != task.key:
-        return failure_record(task, "error", "task_returned_other_trial")
+        return failure_record(task, TrialStatus.ERROR, "task_returned_other_trial")
     return record
 
 

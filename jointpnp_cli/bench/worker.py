@@ -31,7 +31,8 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
-from jointpnp_cli.trial.record import TrialRecord
+from jointpnp_cli.trial.record import FailureStage, TrialRecord, TrialStatus
+from jointpnp_cli.trial.run import n_clutter
 
 if TYPE_CHECKING:
     from jointpnp_cli.config.schema.root import Config
@@ -41,7 +42,6 @@ DEFAULT_TRIAL_FN = "jointpnp_cli.trial.run:run_trial"
 THREAD_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 PRELOAD = ("jointpnp_cli.bench.worker", "jointpnp_cli.config", "jointpnp_cli.scene.spec")  # what unpickles a task
 WORKER_PID_ENV = "PNP_BENCH_WORKER_PID"
-RUNNER_STAGE = "runner"  # failure_stage of rows the runner writes itself (timeout, crash, exception)
 
 
 @dataclass(frozen=True)
@@ -68,12 +68,7 @@ class TrialTask:
         return f"{self.scene.name}__{self.method}__{self.repeat}"
 
 
-def n_clutter(scene: SceneSpec) -> int:
-    """Objects in the scene other than the ones to pick."""
-    return sum(1 for o in scene.objects if o.role != "pick")
-
-
-def failure_record(task: TrialTask, status: str, reason: str, elapsed_s: float = float("nan")) -> TrialRecord:
+def failure_record(task: TrialTask, status: TrialStatus, reason: str, elapsed_s: float = float("nan")) -> TrialRecord:
     """A row the runner writes for a trial that produced none (``timeout`` or ``error``)."""
     return TrialRecord(
         suite=task.suite,
@@ -82,7 +77,7 @@ def failure_record(task: TrialTask, status: str, reason: str, elapsed_s: float =
         repeat=task.repeat,
         seed=task.seed,
         status=status,
-        failure_stage=RUNNER_STAGE,
+        failure_stage=FailureStage.RUNNER,
         failure_reason=reason,
         total_time_s=elapsed_s,
         n_clutter=n_clutter(task.scene),
@@ -280,16 +275,16 @@ def run_task(task: TrialTask, mode: str = "auto") -> TrialRecord:
         limit = task.timeout_s if task.timeout_s and task.timeout_s > 0 else None
         if not child.wait(limit):
             child.kill()
-            return failure_record(task, "timeout", f"exceeded_{limit:g}s", time.perf_counter() - start)
+            return failure_record(task, TrialStatus.TIMEOUT, f"exceeded_{limit:g}s", time.perf_counter() - start)
         elapsed = time.perf_counter() - start
         if not os.path.exists(result_path):
-            return failure_record(task, "error", _died(child.exit_code()), elapsed)
+            return failure_record(task, TrialStatus.ERROR, _died(child.exit_code()), elapsed)
         with open(result_path, encoding="utf-8") as fh:
             result = json.load(fh)
     if "record" in result:
         return TrialRecord(**{f.name: result["record"][f.name] for f in fields(TrialRecord)})
     (out_dir / "error.txt").write_text(result.get("traceback", ""), encoding="utf-8")
-    return failure_record(task, "error", result["error"], elapsed)
+    return failure_record(task, TrialStatus.ERROR, result["error"], elapsed)
 
 
 def _spawned_main(argv: list[str]) -> None:

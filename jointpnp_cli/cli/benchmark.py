@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""`pnp benchmark`: the suite × scene × method × repeat grid on Dask (:mod:`jointpnp_cli.bench.command`)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""`pnp config show`: the resolved configuration."""
 
 from __future__ import annotations
 

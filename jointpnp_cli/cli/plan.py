@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""`pnp plan`: plan one scene (and by default execute it in physics), print the tables, write the files."""
 
 from __future__ import annotations
 

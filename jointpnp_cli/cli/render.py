@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""`pnp render`: a scene with the robot, optionally its sensed clouds and an SDF slice, to PNG files."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""`pnp report`: tables, paired tests and plots from a benchmark folder's ``trials.csv``."""
 
 from __future__ import annotations
 

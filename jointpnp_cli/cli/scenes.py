@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""`pnp scenes generate` and `pnp scenes check`: write a suite's scenes from its seed; validate scene files."""
 
 from __future__ import annotations
 

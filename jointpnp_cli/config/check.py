@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""Range checks that the type schema cannot express (every problem found, none raised here)."""
 
 from __future__ import annotations
 

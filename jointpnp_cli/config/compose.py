@@ -1,4 +1,5 @@
-"""TODO-DOC"""
+"""Hydra composition: ``conf/config.yaml`` + overrides → a checked, typed :class:`Config`; any problem (an
+unknown key, a value of the wrong type or out of range, a malformed override) becomes an :class:`InputError`."""
 
 from __future__ import annotations
 

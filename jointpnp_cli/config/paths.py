@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""Where the repository, its ``conf/`` folder and its results live."""
 
 from __future__ import annotations
 

@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
+from enum import StrEnum
 from typing import Any
 
 import numpy as np
@@ -39,18 +40,30 @@ from jointpnp_cli.sim.world import World
 
 Likelihood = Callable[[np.ndarray], float]
 MIN_FINGER_LINKS = 2  # finger links that must touch the object for it to count as held
-GRASP_REASONS = ("arm_blocked", "pick_object_knocked", "grasp_failed", "not_lifted", "dropped_in_transfer",
-                 "knocked_over_clutter")  # fmt: skip
-PLACE_REASONS = ("dropped_in_descent", "arm_blocked", "knocked_over_clutter", "not_on_surface", "not_on_stack",
-                 "outside_region", "fell_over")  # fmt: skip
+
+
+class OutcomeReason(StrEnum):
+    """Why an executed grasp or placement failed, as judged from the simulation."""
+
+    ARM_BLOCKED = "arm_blocked"
+    PICK_OBJECT_KNOCKED = "pick_object_knocked"
+    GRASP_FAILED = "grasp_failed"
+    NOT_LIFTED = "not_lifted"
+    DROPPED_IN_TRANSFER = "dropped_in_transfer"
+    KNOCKED_OVER_CLUTTER = "knocked_over_clutter"
+    DROPPED_IN_DESCENT = "dropped_in_descent"
+    NOT_ON_SURFACE = "not_on_surface"
+    NOT_ON_STACK = "not_on_stack"
+    OUTSIDE_REGION = "outside_region"
+    FELL_OVER = "fell_over"
 
 
 @dataclass(frozen=True)
 class Outcome:
     """The judgement of one execution. ``failure_stage`` is the phase where it failed (``approach``, ``close``,
-    ``lift``, ``transfer``, ``descend``, ``place``, …) and ``failure_reason`` one of ``GRASP_REASONS`` /
-    ``PLACE_REASONS``, both "" on success. ``object_pose`` (4, 4): the pick object's final world pose (body
-    frame); ``lifted_m``: its rise after the lift (m); ``tilt_deg``: its final tilt from its start orientation;
+    ``lift``, ``transfer``, ``descend``, ``place``, …) and ``failure_reason`` an :class:`OutcomeReason`, both "" on
+    success. ``object_pose`` (4, 4): the pick object's final world pose (body frame); ``lifted_m``: its rise after
+    the lift (m); ``tilt_deg``: its final tilt from its start orientation;
     ``surface_gap_m``: its lowest point above the region table's top (m); ``region_distance_m``: how far (m) its
     centre lies outside the region (≤ 0 inside); ``knocked_over``: the other objects knocked over, sorted."""
 
@@ -133,7 +146,7 @@ def _rests_on(world: World, name: str, support: str, tol: float) -> bool:
 @dataclass(frozen=True)
 class _Judged:
     stage: str
-    reason: str
+    reason: OutcomeReason
 
 
 def _grasp_failure(ex: Execution, world: World, scene: SceneSpec, cfg: OutcomeConfig, lifted: float) -> _Judged | None:
@@ -141,20 +154,20 @@ def _grasp_failure(ex: Execution, world: World, scene: SceneSpec, cfg: OutcomeCo
     pick, start = ex.pick, ex.start_poses
     approach, close, lift, transfer = (ex.phase(n) for n in ("approach", "close", "lift", "transfer"))
     if ex.stop_reason == "arm_blocked" and ex.stopped_in in ("to_pregrasp", "approach", "lift", "transfer"):
-        return _Judged(ex.stopped_in, "arm_blocked")
+        return _Judged(ex.stopped_in, OutcomeReason.ARM_BLOCKED)
     if approach is not None and knocked(start[pick], approach.poses[pick], cfg):
-        return _Judged("approach", "pick_object_knocked")
+        return _Judged("approach", OutcomeReason.PICK_OBJECT_KNOCKED)
     if close is None or len(close.finger_contacts) < MIN_FINGER_LINKS:
-        return _Judged("close", "grasp_failed")
+        return _Judged("close", OutcomeReason.GRASP_FAILED)
     if lift is None or lifted < cfg.lift_min:
-        return _Judged("lift", "not_lifted")
+        return _Judged("lift", OutcomeReason.NOT_LIFTED)
     if ex.stop_reason == "object_lost" and ex.stopped_in in ("hold", "transfer"):
-        return _Judged(ex.stopped_in, "dropped_in_transfer")
+        return _Judged(ex.stopped_in, OutcomeReason.DROPPED_IN_TRANSFER)
     if transfer is None or len(transfer.finger_contacts) < MIN_FINGER_LINKS:
-        return _Judged("transfer", "dropped_in_transfer")
+        return _Judged("transfer", OutcomeReason.DROPPED_IN_TRANSFER)
     neighbours = {o.name for o in scene.objects if o.on == scene.object(pick).on and o.name != pick}
     if knocked_objects(start, transfer.poses, cfg, neighbours):
-        return _Judged("transfer", "knocked_over_clutter")
+        return _Judged("transfer", OutcomeReason.KNOCKED_OVER_CLUTTER)
     return None
 
 
@@ -162,20 +175,23 @@ def _place_failure(ex: Execution, world: World, scene: SceneSpec, task: TaskSpec
                    support: str | None, upright: Pose) -> _Judged | None:  # fmt: skip
     """Why the placement failed after a successful grasp (None when it succeeded), from the final state."""
     if ex.stopped_in == "descend":  # a stop after the release (retract) leaves a placement to judge
-        return _Judged("descend", "dropped_in_descent" if ex.stop_reason == "object_lost" else ex.stop_reason)
+        return _Judged(
+            "descend",
+            OutcomeReason.DROPPED_IN_DESCENT if ex.stop_reason == "object_lost" else OutcomeReason(ex.stop_reason),
+        )
     now = world.object_poses()
     others = set(ex.start_poses) - {ex.pick}
     if knocked_objects(ex.start_poses, now, cfg, others):  # the root cause when the object fell too
-        return _Judged("place", "knocked_over_clutter")
+        return _Judged("place", OutcomeReason.KNOCKED_OVER_CLUTTER)
     if support is not None:
         if not _rests_on(world, ex.pick, support, cfg.height_tol):
-            return _Judged("place", "not_on_stack")
+            return _Judged("place", OutcomeReason.NOT_ON_STACK)
     elif abs(_surface_gap(world, ex.pick, scene, task)) > cfg.height_tol:
-        return _Judged("place", "not_on_surface")
+        return _Judged("place", OutcomeReason.NOT_ON_SURFACE)
     if _region_distance(world, ex.pick, scene, task) > cfg.region_margin:
-        return _Judged("place", "outside_region")
+        return _Judged("place", OutcomeReason.OUTSIDE_REGION)
     if tilt_from(upright, now[ex.pick]) >= cfg.tilt_max_deg:
-        return _Judged("place", "fell_over")
+        return _Judged("place", OutcomeReason.FELL_OVER)
     return None
 
 

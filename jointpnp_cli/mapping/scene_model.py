@@ -1,8 +1,8 @@
 """The planner's model of a changing scene (paper §IV-C, contribution 4): one SDF grid per sensed object, built
 once and *moved*, never rebuilt, as objects are picked and placed.
 
-:class:`SceneModel` holds a :class:`~jointpnp_cli.mapping.scene_sdf.SceneSDF` member per object (the grid in the object's
-own frame, from the first sensing) and each object's box dims. After a step places an object,
+:class:`SceneModel` holds a :class:`~jointpnp_cli.mapping.scene_sdf.SceneSDF` member per object (the grid in the
+object's own frame, from the first sensing) and each object's box dims. After a step places an object,
 :meth:`SceneModel.move` carries its grid by the object's achieved motion (4×4, world): the grid's field is shared,
 only its pose changes (cost ≈ a matrix product). The achieved motion is the body's motion in the simulator between
 before and after the step — a perfect tracker; :func:`agreement` measures how far the moved model is from a full
@@ -166,8 +166,8 @@ class Agreement:
 
 
 def agreement(model: SceneModel, obs: Observation, name: str, cfg: Config, update_s: float = float("nan")) -> Agreement:
-    """Compare ``model`` with :func:`~jointpnp_cli.mapping.scene_sdf.observed_scene_sdf` of the fresh ``obs`` (built with
-    the model's SDF settings, timed) at the fresh cloud points of ``name``."""
+    """Compare ``model`` with :func:`~jointpnp_cli.mapping.scene_sdf.observed_scene_sdf` of the fresh ``obs``
+    (built with the model's SDF settings, timed) at the fresh cloud points of ``name``."""
     start = time.perf_counter()
     fresh = observed_scene_sdf(obs, (), dataclasses.replace(cfg, sdf=model.sdf_cfg))
     rebuild_s = time.perf_counter() - start

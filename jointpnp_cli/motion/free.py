@@ -1,8 +1,8 @@
 """Free-space motion queries (DESIGN §6 "Motion"): OMPL in the arm's 7-D joint space against the *perceived*
 world of :class:`~jointpnp_cli.motion.checker.MotionChecker`, and what every query of the motion planner shares.
 
-This module owns the typed query failure (:class:`MotionError`, ``REASONS``), the OMPL plumbing (joint space,
-seeding, exact solution paths, waypoints), the search clearance, the dense re-check of a path
+This module owns the typed query failure (:class:`MotionError`, :class:`MotionFailureReason`), the OMPL plumbing
+(joint space, seeding, exact solution paths, waypoints), the search clearance, the dense re-check of a path
 (:meth:`FreePlanner.check_path`: collisions and, optionally, the palm's tilt) and the free query itself:
 
 * RRTConnect (``motion.planner``) within the URDF limits, ``time_limit`` s per query (exact solutions only:
@@ -22,6 +22,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable, Sequence
+from enum import StrEnum
 from typing import Any
 
 import numpy as np
@@ -33,15 +34,29 @@ from jointpnp_cli.config.schema.motion import MotionConfig
 from jointpnp_cli.motion.checker import ARM_LOWER, ARM_UPPER, STRICT, Allowance, JointVector, MotionChecker
 
 WAYPOINT_STEP = 0.05  # rad: largest joint change between the waypoints of a free segment
-REASONS = ("no_plan", "start_in_collision", "no_ik_pregrasp", "no_motion_to_pregrasp", "approach_blocked",
-           "lift_blocked", "no_ik_preplace", "descent_blocked", "no_motion_to_preplace", "retract_blocked",
-           "no_motion_to_home")  # fmt: skip
+
+
+class MotionFailureReason(StrEnum):
+    """Why a motion could not be planned (the ``failure_reason`` of a ``motion_failed`` trial)."""
+
+    NO_PLAN = "no_plan"
+    START_IN_COLLISION = "start_in_collision"
+    NO_IK_PREGRASP = "no_ik_pregrasp"
+    NO_MOTION_TO_PREGRASP = "no_motion_to_pregrasp"
+    APPROACH_BLOCKED = "approach_blocked"
+    LIFT_BLOCKED = "lift_blocked"
+    NO_IK_PREPLACE = "no_ik_preplace"
+    DESCENT_BLOCKED = "descent_blocked"
+    NO_MOTION_TO_PREPLACE = "no_motion_to_preplace"
+    RETRACT_BLOCKED = "retract_blocked"
+    NO_MOTION_TO_HOME = "no_motion_to_home"
 
 
 class MotionError(Exception):
-    """A query of the motion planner failed for ``reason`` (one of ``REASONS``); ``detail`` for people."""
+    """A query of the motion planner failed for ``reason`` (a :class:`MotionFailureReason`); ``detail`` for people."""
 
     def __init__(self, reason: str, detail: str) -> None:
+        reason = MotionFailureReason(reason)
         super().__init__(f"{reason}: {detail}")
         self.reason, self.detail = reason, detail
 

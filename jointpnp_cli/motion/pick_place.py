@@ -46,9 +46,9 @@ __all__ = [
 
 @dataclass(frozen=True)
 class MotionFailure:
-    """Motion planning failed at ``stage`` (a segment name) for ``reason`` (one of
-    :data:`~jointpnp_cli.motion.free.REASONS`); ``detail`` is for people; ``time_s`` the motion planner's seconds
-    until then, ``times`` per segment planned so far."""
+    """Motion planning failed at ``stage`` (a segment name) for ``reason`` (a
+    :class:`~jointpnp_cli.motion.free.MotionFailureReason`); ``detail`` is for people; ``time_s`` the motion
+    planner's seconds until then, ``times`` per segment planned so far."""
 
     stage: str
     reason: str

@@ -115,7 +115,7 @@ def anchor_zone(names: frozenset[str] = frozenset(),
 
 
 class StraightPlanner(FreePlanner):
-    """The straight-segment query of :class:`~jointpnp_cli.motion.pick_place.MotionPlanner` (see the module docstring)."""
+    """The straight-segment query of :class:`~jointpnp_cli.motion.pick_place.MotionPlanner` (module docstring)."""
 
     def straight(self, q_anchor: np.ndarray, offset: np.ndarray, toward_anchor: bool, reasons: tuple[str, str],
                  allow: Callable[[float], Allowance], tilts: Sequence[float] = (0.0,)) -> np.ndarray:  # fmt: skip

@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""Point clouds (world frame, m) and their cleaning: down-sampling and the statistical outlier filter."""
 
 from __future__ import annotations
 

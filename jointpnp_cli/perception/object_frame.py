@@ -1,4 +1,5 @@
-"""TODO-DOC"""
+"""The object frame (DESIGN §3) and dimensions from a segmented cloud: its bounding box's centre, z up, the yaw
+of the footprint's minimum-area rectangle (``min_area``) or the world's (``world``)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""The grasp model's input: the cloud in the object frame as a ``voxel_dim``³ occupancy grid (DESIGN §6)."""
 
 from __future__ import annotations
 

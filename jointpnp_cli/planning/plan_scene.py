@@ -1,4 +1,5 @@
-"""TODO-DOC"""
+"""The problem's scene from the sensed clouds: the pick object's SDF grid and surface points, the surroundings'
+field, the tables, the placement region and the task (:class:`~jointpnp_cli.planning.problem.PlanScene`)."""
 
 from __future__ import annotations
 

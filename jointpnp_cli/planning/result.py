@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""The planner's answer handed to motion planning, execution and the files: :class:`PickPlacePlan`."""
 
 from __future__ import annotations
 
@@ -6,6 +6,8 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 import numpy as np
+
+from jointpnp_cli.planning.solver import SolveStatus
 
 
 @dataclass(frozen=True)
@@ -24,7 +26,7 @@ class PickPlacePlan:
 
     scene: str
     method: str
-    status: str
+    status: SolveStatus
     reason: str
     seed: int
     pick: str = ""
@@ -49,9 +51,12 @@ class PickPlacePlan:
     times: dict[str, float] = field(default_factory=dict)
     alternatives: tuple[PickPlacePlan, ...] = ()
 
+    def __post_init__(self) -> None:  # a plain string (plan.json, a test's replace) becomes its enum
+        object.__setattr__(self, "status", SolveStatus(self.status))
+
     @property
     def feasible(self) -> bool:
-        return self.status == "feasible"
+        return self.status == SolveStatus.FEASIBLE
 
     def candidates(self) -> tuple[PickPlacePlan, ...]:
         """This plan and its feasible alternatives, best first (empty when infeasible)."""

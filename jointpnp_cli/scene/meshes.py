@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""Object models as trimesh surfaces (the built-ins' primitives, pybullet_data and user mesh files)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""`pnp plan --no-execute`: build the world, sense and plan; write ``config.yaml``, ``plan.json`` and the renders."""
 
 from __future__ import annotations
 

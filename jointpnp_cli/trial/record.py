@@ -1,12 +1,14 @@
 """The row of one trial (DESIGN §7 ``trials.csv``), shared by the pipeline that fills it and the benchmark
 runner and report that write and read it.
 
-``status`` is one of :data:`STATUSES`: ``ok`` (the plan was executed; grasp/place success say how it went),
+``status`` is a :class:`TrialStatus`: ``ok`` (the plan was executed; grasp/place success say how it went),
 ``plan_failed`` (no feasible plan), ``motion_failed`` (no motion for any tried plan), ``exec_failed`` (the
-simulation could not run the motion), ``timeout`` and ``error`` (set by the runner). ``failure_stage`` is
-``sense``, ``plan``, ``motion``, ``close``, ``lift``, ``transfer``, ``descend``, ``place``, ``execute`` or
-``runner`` (timeouts, dead workers) and ``failure_reason`` a short code (``no_motion_to_pregrasp``,
-``dropped_in_transfer``, ``fell_over``, …), both empty on success.
+simulation could not run the motion), ``timeout`` and ``error`` (set by the runner). ``failure_stage`` (a
+:class:`FailureStage`) is ``sense``, ``plan``, ``motion``, an execution phase (``close``, ``lift``, ``transfer``,
+``descend``, ``place``, …), ``execute`` or ``runner`` (timeouts, dead workers) and ``failure_reason`` a short code — a
+:class:`~jointpnp_cli.planning.solver.SolveStatus` (plan), a
+:class:`~jointpnp_cli.motion.free.MotionFailureReason`, an :class:`~jointpnp_cli.execution.outcome.OutcomeReason`
+or the runner's (``worker_died``, ``exceeded_900s``, …) — both empty on success. The CSV holds their strings.
 
 A sequence task (``task.sequence``: several objects placed one after another on the same world) is one trial:
 ``grasp_success``/``place_success`` hold for the whole sequence (every step grasped / placed), ``steps``,
@@ -18,6 +20,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field, fields
+from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +31,35 @@ from jointpnp_cli.motion.pick_place import MotionFailure
 from jointpnp_cli.motion.trajectory import PickPlaceMotion
 from jointpnp_cli.planning.result import PickPlacePlan
 
-STATUSES = ("ok", "plan_failed", "motion_failed", "exec_failed", "timeout", "error")
+
+class TrialStatus(StrEnum):
+    """How far a trial got: ``ok`` (executed; grasp/place success say how it went) or where it stopped."""
+
+    OK = "ok"
+    PLAN_FAILED = "plan_failed"
+    MOTION_FAILED = "motion_failed"
+    EXEC_FAILED = "exec_failed"
+    TIMEOUT = "timeout"
+    ERROR = "error"
+
+
+class FailureStage(StrEnum):
+    """Where a trial failed: a pipeline stage, an execution phase that the judge names, or the runner."""
+
+    NONE = ""
+    SENSE = "sense"
+    PLAN = "plan"
+    MOTION = "motion"
+    TO_PREGRASP = "to_pregrasp"
+    APPROACH = "approach"
+    CLOSE = "close"
+    LIFT = "lift"
+    HOLD = "hold"
+    TRANSFER = "transfer"
+    DESCEND = "descend"
+    PLACE = "place"
+    EXECUTE = "execute"
+    RUNNER = "runner"
 
 
 @dataclass(frozen=True)
@@ -40,8 +71,8 @@ class TrialRecord:
     method: str
     repeat: int
     seed: int
-    status: str
-    failure_stage: str = ""
+    status: TrialStatus
+    failure_stage: FailureStage = FailureStage.NONE
     failure_reason: str = ""
     grasp_success: bool = False
     place_success: bool = False
@@ -66,9 +97,9 @@ class TrialRecord:
     steps_placed: int = 0  # steps whose placement succeeded; place_success = all ``steps`` placed
     failed_step: int = -1  # index of the step that failed (-1: none failed)
 
-    def __post_init__(self) -> None:
-        if self.status not in STATUSES:
-            raise ValueError(f"status {self.status!r} is not one of {', '.join(STATUSES)}")
+    def __post_init__(self) -> None:  # a plain string (a CSV cell) becomes its enum; an unknown one is an error
+        object.__setattr__(self, "status", TrialStatus(self.status))
+        object.__setattr__(self, "failure_stage", FailureStage(self.failure_stage))
 
     @property
     def key(self) -> tuple[str, str, str, int]:

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from jointpnp_cli.planning.result import PickPlacePlan
+from jointpnp_cli.trial.record import TrialStatus
 
 if TYPE_CHECKING:
     from jointpnp_cli.trial.record import Trial
@@ -61,7 +62,7 @@ def print_outcome(result: Trial, console: Any) -> None:
     if result.steps:
         print_steps(result, console)
     table = Table("", "value", title=f"outcome {rec.scene} ({rec.method})", show_header=False)
-    colour = "green" if rec.status == "ok" and rec.place_success else "red"
+    colour = "green" if rec.status == TrialStatus.OK and rec.place_success else "red"
     table.add_row("status", f"[{colour}]{rec.status}[/]")
     if result.steps:
         table.add_row("steps grasped / placed", f"{rec.steps_grasped} / {rec.steps_placed} of {rec.steps}")

@@ -32,7 +32,7 @@ from jointpnp_cli.config.device import torch_threads
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.sim.world import World
-from jointpnp_cli.trial.record import Trial, TrialRecord
+from jointpnp_cli.trial.record import Trial, TrialRecord, TrialStatus
 from jointpnp_cli.trial.report import write_outcome
 from jointpnp_cli.trial.sequence import run_sequence
 from jointpnp_cli.trial.stages import picture, plan_to_outcome, sense_step, timed, with_times
@@ -51,7 +51,9 @@ def trial(
     """Plan ``scene`` with ``method`` and execute the plan in PyBullet; files go to ``out_dir`` when given."""
     times: dict[str, float] = {}
     start = time.perf_counter()
-    base = TrialRecord(suite or scene.suite, scene.name, method, repeat, seed, "ok", n_clutter=_n_clutter(scene))
+    base = TrialRecord(
+        suite or scene.suite, scene.name, method, repeat, seed, TrialStatus.OK, n_clutter=n_clutter(scene)
+    )
     result = Trial(base)
     if out_dir is not None:
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -85,5 +87,6 @@ def _run_stages(
         plan_to_outcome(world, scene, obs, method, cfg, seed, out_dir, result, times)
 
 
-def _n_clutter(scene: SceneSpec) -> int:
+def n_clutter(scene: SceneSpec) -> int:
+    """Objects in the scene other than the ones to pick (a record column)."""
     return sum(1 for o in scene.objects if o.role != "pick")

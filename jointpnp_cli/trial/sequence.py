@@ -20,7 +20,7 @@ from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.mapping.scene_model import SceneModel, agreement
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.sim.world import World
-from jointpnp_cli.trial.record import Trial, TrialRecord
+from jointpnp_cli.trial.record import FailureStage, Trial, TrialRecord, TrialStatus
 from jointpnp_cli.trial.stages import plan_to_outcome, sense_step, with_times
 from jointpnp_cli.viz.scene import render_scene
 
@@ -38,8 +38,8 @@ def sequence_record(base: TrialRecord, steps: Sequence[TrialRecord], length: int
     grasped, placed = sum(s.steps_grasped for s in steps), sum(s.steps_placed for s in steps)
     out = replace(
         base,
-        status=last.status if failed >= 0 else "ok",
-        failure_stage=last.failure_stage if failed >= 0 else "",
+        status=last.status if failed >= 0 else TrialStatus.OK,
+        failure_stage=last.failure_stage if failed >= 0 else FailureStage.NONE,
         failure_reason=last.failure_reason if failed >= 0 else "",
         grasp_success=grasped == length,
         place_success=placed == length,

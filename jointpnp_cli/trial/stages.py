@@ -1,4 +1,5 @@
-"""TODO-DOC"""
+"""The stages of one trial (or one step of a sequence): sense → plan → motion → execute → judge, each timed, the
+first that fails naming itself in the record."""
 
 from __future__ import annotations
 
@@ -28,7 +29,7 @@ from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.sim.world import World
 from jointpnp_cli.trial.plan_only import write_plan
-from jointpnp_cli.trial.record import Trial, TrialRecord
+from jointpnp_cli.trial.record import FailureStage, Trial, TrialRecord, TrialStatus
 from jointpnp_cli.viz.plan import render_plan
 from jointpnp_cli.viz.scene import render_scene
 
@@ -53,7 +54,9 @@ def sense_step(
             return sense(world, cfg, rng, pick=pick)
     except SensingError as exc:
         if result is not None:
-            result.record = replace(result.record, status="plan_failed", failure_stage="sense", failure_reason=str(exc))
+            result.record = replace(
+                result.record, status=TrialStatus.PLAN_FAILED, failure_stage=FailureStage.SENSE, failure_reason=str(exc)
+            )
         return None
 
 
@@ -69,7 +72,9 @@ def plan_to_outcome(
     if out_dir is not None:
         result.files.append(write_plan(plan, out_dir))
     if not plan.feasible:
-        result.record = replace(result.record, status="plan_failed", failure_stage="plan", failure_reason=plan.status)
+        result.record = replace(
+            result.record, status=TrialStatus.PLAN_FAILED, failure_stage=FailureStage.PLAN, failure_reason=plan.status
+        )
         return
     stack = around.stack if around is not None else ()
     with timed(times, "motion"):
@@ -77,7 +82,9 @@ def plan_to_outcome(
     if chosen is None:
         worst = result.motion_failures[0] if result.motion_failures else None
         reason = worst.reason if worst else "no_motion"
-        result.record = replace(result.record, status="motion_failed", failure_stage="motion", failure_reason=reason)
+        result.record = replace(
+            result.record, status=TrialStatus.MOTION_FAILED, failure_stage=FailureStage.MOTION, failure_reason=reason
+        )
         return
     if out_dir is not None:
         with timed(times, "render"):
@@ -114,7 +121,7 @@ def _execute(
         try:
             result.execution = execute(world, result.motion, cfg, obs.pick)
         except Exception as exc:  # a crashed simulation is a failed trial, not a crashed benchmark
-            result.record = replace(result.record, status="exec_failed", failure_stage="execute",
+            result.record = replace(result.record, status=TrialStatus.EXEC_FAILED, failure_stage=FailureStage.EXECUTE,
                                     failure_reason=f"{type(exc).__name__}: {exc}")  # fmt: skip
             return
     task = placement_task(scene, [float(d) for d in obs.object_frame.dims], around)
@@ -131,7 +138,7 @@ def _execute(
         steps_grasped=int(outcome.grasp_success),
         steps_placed=int(outcome.place_success),
         placement_likelihood=outcome.placement_likelihood,
-        failure_stage=outcome.failure_stage,
+        failure_stage=FailureStage(outcome.failure_stage),
         failure_reason=outcome.failure_reason,
         knocked_over=len(outcome.knocked_over),
         target_distance_m=_target_distance(scene, outcome.object_pose),

@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""Pictures of a plan: the robot at the planned grasp and at the placement, the object carried rigidly."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
-"""Motion planning (``jointpnp_cli.motion.pick_place``, ``jointpnp_cli.motion.checker``): the perceived-world checker, free
-OMPL paths re-checked densely by independent code, typed failures within the time budget, the orientation-held
+"""Motion planning (``jointpnp_cli.motion.pick_place``, ``jointpnp_cli.motion.checker``): the perceived-world checker,
+free OMPL paths re-checked densely by independent code, typed failures within the time budget, the orientation-held
 transfer, straight segments and the carried object (the whole pick and place: ``test_pick_place.py``)."""
 
 from __future__ import annotations

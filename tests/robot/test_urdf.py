@@ -58,7 +58,7 @@ def test_hand_constants() -> None:
     assert math.isclose(robot.SHELL_IN_FLANGE_Z, 0.065)
     assert math.isclose(robot.SHELL_IN_FLANGE_Z + robot.PALM_SURFACE_Z, 0.140)
     assert urdf.box_inertia(12.0, (1, 2, 3)) == pytest.approx((13.0, 10.0, 5.0))
-    assert robot.cylinder_inertia(12.0, 1.0, 2.0) == pytest.approx((7.0, 7.0, 6.0))
+    assert urdf.cylinder_inertia(12.0, 1.0, 2.0) == pytest.approx((7.0, 7.0, 6.0))
 
 
 @pytest.mark.sim

@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""Schemas of the ``planning`` group: the methods' budgets and weights, and the solver's."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""The root of the configuration: :class:`Config`, one field per config group."""
 
 from __future__ import annotations
 

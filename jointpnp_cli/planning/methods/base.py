@@ -81,12 +81,12 @@ class TermReport:
 @dataclass(frozen=True)
 class MethodResult:
     """A method's answer: ``x`` (15,) [q_place | q_grasp | preshape] or None; ``status`` (a
-    :class:`SolveStatus` value); ``reason`` in words when not feasible; ``report`` of the joint terms at x;
+    :class:`SolveStatus`); ``reason`` in words when not feasible; ``report`` of the joint terms at x;
     ``init_time_s``/``solve_time_s``; ``n_inits`` solved; ``iterations`` (outer AL iterations of the kept
     solve(s)); ``stages``: per stage, its solve's status (sequential has two)."""
 
     x: np.ndarray | None
-    status: str
+    status: SolveStatus
     reason: str
     report: TermReport | None
     init_time_s: float
@@ -98,7 +98,7 @@ class MethodResult:
 
     @property
     def feasible(self) -> bool:
-        return self.status == SolveStatus.FEASIBLE.value
+        return self.status == SolveStatus.FEASIBLE
 
 
 Method = Callable[[PlanContext], MethodResult]
@@ -127,20 +127,20 @@ def report_many(ctx: PlanContext, xs: np.ndarray, chunk: int = 64) -> list[TermR
     return out
 
 
-def verdict(ctx: PlanContext, x: np.ndarray, reason: str = "") -> tuple[str, str, TermReport]:
+def verdict(ctx: PlanContext, x: np.ndarray, reason: str = "") -> tuple[SolveStatus, str, TermReport]:
     """Status and reason of a final ``x`` judged on the joint terms."""
     rep = report(ctx, x)
     if not np.all(np.isfinite(x)) or not math.isfinite(rep.max_violation):
-        return SolveStatus.NAN.value, reason or "non-finite solution", rep
+        return SolveStatus.NAN, reason or "non-finite solution", rep
     if rep.max_violation <= ctx.cfg.planning.solver.tol:
-        return SolveStatus.FEASIBLE.value, "", rep
+        return SolveStatus.FEASIBLE, "", rep
     worst = sorted(rep.violations.items(), key=lambda kv: -kv[1])[:3]
     text = ", ".join(f"{k} {v * 1e3:.1f}e-3" for k, v in worst if v > ctx.cfg.planning.solver.tol)
-    return SolveStatus.INFEASIBLE.value, reason or f"no feasible solution; most violated: {text}", rep
+    return SolveStatus.INFEASIBLE, reason or f"no feasible solution; most violated: {text}", rep
 
 
 def failed(status: SolveStatus, reason: str, t_init: float, t_solve: float = 0.0, **kw: object) -> MethodResult:
-    return MethodResult(None, status.value, reason, None, t_init, t_solve, **kw)  # type: ignore[arg-type]
+    return MethodResult(None, status, reason, None, t_init, t_solve, **kw)  # type: ignore[arg-type]
 
 
 def grasp_samples(ctx: PlanContext, wanted: int) -> GraspSamples:

@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""``joint``: grasp × place initialisations ranked by the full cost, every cost and constraint solved at once."""
 
 from __future__ import annotations
 

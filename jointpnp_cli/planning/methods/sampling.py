@@ -1,4 +1,6 @@
-"""TODO-DOC"""
+"""``sampling``: ``sampling_n`` (grasp, place) pairs from the same priors, scored by the full cost (the least
+violating first); the best ``sampling_refine`` refined with the grasp fixed (q_place within ± ``sampling_trust``,
+no gradient through the grasp model); the best feasible pair is kept."""
 
 from __future__ import annotations
 

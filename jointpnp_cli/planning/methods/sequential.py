@@ -1,4 +1,4 @@
-"""TODO-DOC"""
+"""``sequential``: the grasp problem alone from MDN inits, its best grasp frozen, then the placement that suits it."""
 
 from __future__ import annotations
 
