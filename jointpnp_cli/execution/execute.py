@@ -59,6 +59,7 @@ PHASES = (
     "settle",
 )  # fmt: skip (to_home: only when the motion has one)
 SUPPORT_BAND = 0.01  # m: contacts this close to the carried object's lowest point hold it up
+GUARD_EVERY = 4  # physics steps between the guarded descent's support checks (60 Hz)
 CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
 
 
@@ -194,8 +195,9 @@ class _Runner:
 
     # -- phases
 
-    def follow(self, name: str, seg: Segment) -> bool:
-        """Execute ``seg`` as phase ``name``; False when the motion must stop (lost object, blocked arm)."""
+    def follow(self, name: str, seg: Segment, guarded: bool = False) -> bool:
+        """Execute ``seg`` as phase ``name``; False when the motion must stop (lost object, blocked arm). ``guarded``
+        (the descent): stop where the carried object comes to rest on something, so that it is not pressed on."""
         self.begin(name)
         targets, velocities = sample_segment(seg, self.ex, self.dt)
         carry = name in CARRY_PHASES
@@ -205,6 +207,10 @@ class _Runner:
             if carry and (k + 1) % self.ex.check_every == 0 and self.lost():
                 self.stop_reason = "object_lost"
                 break
+            if guarded and (k + 1) % GUARD_EVERY == 0 and self.supported():
+                self.command(self.world.arm_q(), np.zeros(7))
+                self.end()
+                return True
         ok = not self.stop_reason and self._reached(seg.end)
         self.end()
         return ok
@@ -221,7 +227,7 @@ class _Runner:
             for k in range(1, n + 1):
                 self.command(descend.q[-1] + step * self.ex.touchdown * k / n, step * self.ex.touchdown_speed)
                 self.step()
-                if k % 4 == 0 and self.supported():
+                if k % GUARD_EVERY == 0 and self.supported():
                     break
         self.command(self.world.arm_q(), np.zeros(7))
         self.end()
@@ -301,7 +307,7 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
     run.grip = run.object_in_palm()
     if not (run.follow("lift", motion.lift) and run.still("hold", ex.hold_s, check=True)):
         return
-    if not (run.follow("transfer", motion.transfer) and run.follow("descend", motion.descend)):
+    if not (run.follow("transfer", motion.transfer) and run.follow("descend", motion.descend, guarded=True)):
         return
     run.touchdown(motion.descend)
     hand.relax()

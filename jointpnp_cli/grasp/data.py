@@ -9,11 +9,11 @@ same whatever the number of workers or the order of the run. Each unit writes on
       dims    float32 (3,)          object box (dx, dy, dz), m
       grasps  float32 (G, 7)        GraspConfig.vector(): palm x, y, z, roll, pitch, yaw in the object frame,
                                     preshape
-      labels  uint8   (G,)          1 = success (raised ≥ success_lift and held by ≥ 2 finger links)
+      labels  uint8   (G,)          1 = success (raised ≥ success_lift, held by ≥ 2 finger links, turned < 10° in the hand)
       top     uint8   (G,)          1 = top-face grasp
       lifted  float32 (G,)          rise of the object's centre when the trial ended, m
       contacts uint8  (G,)          finger links on the object when the trial ended
-      phase   str     (G,)          "" on success, else pregrasp | approach | close | lift | shake
+      phase   str     (G,)          "" on success, else pregrasp | approach | close | lift | shake | transport
       face    str     (G,)          top | +x | -x | +y | -y
       sim_time float32 (G,)         simulated seconds of each trial
       object, model, split str; pose_index, seed int; frame float32 (7,) object frame in the world
@@ -145,7 +145,7 @@ def _trials(bench: GraspBench, cfg: Config, rng: np.random.Generator) -> dict[st
         "top": np.array([g.top for g in grasps], dtype=np.uint8),
         "lifted": np.array([o.lifted_m for o in outcomes], dtype=np.float32),
         "contacts": np.array([o.n_finger_contacts for o in outcomes], dtype=np.uint8),
-        "phase": np.array([o.failure_phase for o in outcomes], dtype="<U8"),
+        "phase": np.array([o.failure_phase for o in outcomes], dtype="<U10"),
         "face": np.array([g.face for g in grasps], dtype="<U3"),
         "sim_time": np.array([o.sim_time_s for o in outcomes], dtype=np.float32),
     }

@@ -14,8 +14,12 @@
    the object → fails (``close``);
 4. lift ``lift_height`` straight up; not raised by ``success_lift`` or lost → fails (``lift``);
 5. a short shake (world x, then z: one sinusoid period of ``shake_amplitude`` at ``shake_hz`` each) and
-   a hold; the label is success when the object is still raised by ``success_lift`` and touched by
-   ``min_finger_contacts`` finger links (else ``shake``).
+   a hold; the object must still be raised by ``success_lift`` and touched by ``min_finger_contacts`` finger
+   links (else ``shake``);
+6. a transport like the arm's transfer: the palm swings ``transport_yaw`` about the robot's base axis (world
+   z through the origin) in ``transport_s`` (min-jerk: accelerations, a turn about the vertical and a peak
+   speed like the transfer's), then holds; the label is success when the object is still held as in 5 and
+   turned in the hand by less than ``transport_tilt_deg`` since the close (else ``transport``).
 """
 
 from __future__ import annotations
@@ -28,19 +32,19 @@ from scipy.spatial.transform import Rotation
 from jointpnp_cli.config import GraspDataConfig
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose, quat_to_matrix
+from jointpnp_cli.sim.hand import FloatingHand, min_jerk
 from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.grasp.splits import GraspObject
 from jointpnp_cli.perception.cloud import SensingError
 from jointpnp_cli.perception.sense import Observation, sense
 from jointpnp_cli.scene.generate import PICK_TABLE
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TargetSpec, TaskSpec
-from jointpnp_cli.sim.hand import FloatingHand
 from jointpnp_cli.sim.world import World
 
 OBJECT = "object"  # the object's name in the bench scene
 PARK_HEIGHT = 1.0  # m above the table: where the hand waits between trials
 TABLE_MARGIN = 0.06  # m: a drop pose keeps the object's centre this far inside the table's edge
-PHASES = ("pregrasp", "approach", "close", "lift", "shake")
+PHASES = ("pregrasp", "approach", "close", "lift", "shake", "transport")
 
 
 @dataclass(frozen=True)
@@ -167,6 +171,19 @@ def _shake_path(start: Pose, data: GraspDataConfig, dt: float) -> tuple[np.ndarr
     return start.position + offsets, np.tile(start.quat, (2 * n, 1))
 
 
+def _transport_path(start: Pose, data: GraspDataConfig, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """Palm positions (N, 3) and quats (N, 4): a min-jerk turn by ``transport_yaw`` about world z (the base axis)."""
+    n = max(1, round(data.transport_s / dt))
+    turns = Rotation.from_euler("z", data.transport_yaw * min_jerk(np.arange(1, n + 1) / n)[:, None])
+    return turns.apply(start.position), (turns * Rotation.from_quat(start.quat)).as_quat()
+
+
+def _in_hand(bench: GraspBench) -> Rotation:
+    """The object's orientation in the palm frame now."""
+    palm, obj = bench.hand.palm_pose(), bench.world.object_pose(OBJECT)
+    return Rotation.from_quat(palm.quat).inv() * Rotation.from_quat(obj.quat)
+
+
 def _state(bench: GraspBench) -> tuple[float, int]:
     """(rise of the object's centre over its rest height (m), finger links touching it)."""
     rise = float(bench.world.object_pose(OBJECT).position[2]) - bench.rest_z
@@ -218,9 +235,19 @@ def run_trial(bench: GraspBench, grasp: GraspConfig, data: GraspDataConfig | Non
     steps += hand.seconds(data.lift_s)
     if (out := _check(bench, "lift", steps, data)) is not None:
         return out
+    gripped = _in_hand(bench)
     pos, quat = _shake_path(hand.target_palm(), data, hand.dt)
     hand.follow(pos, quat)
     hand.step(hand.seconds(data.hold_s))
-    result = _check(bench, "shake", steps + len(pos) + hand.seconds(data.hold_s), data)
+    steps += len(pos) + hand.seconds(data.hold_s)
+    if (out := _check(bench, "shake", steps, data)) is not None:
+        return out
+    pos, quat = _transport_path(hand.target_palm(), data, hand.dt)
+    hand.follow(pos, quat)
+    hand.step(hand.seconds(data.hold_s))
+    result = _check(bench, "transport", steps + len(pos) + hand.seconds(data.hold_s), data)
     assert result is not None
+    turned = float(np.degrees((gripped.inv() * _in_hand(bench)).magnitude()))
+    if result.success and turned >= data.transport_tilt_deg:
+        return replace(result, success=False, failure_phase="transport")
     return result

@@ -90,7 +90,7 @@ class GraspDataConfig:
     eval_poses: int = 2  # resting poses per validation / test object
     grasps_per_pose: int = 24  # one shard per (object, pose) holds this many trials
     workers: int = 2
-    solver_iterations: int = 100  # while generating; pilot: same labels as 150 (64 vs 65 %), 50 gives 56 %
+    solver_iterations: int = 150  # as in execution (sim.physics); a pilot gave the same labels at 100 (64 vs 65 %)
     pose_attempts: int = 4  # drops tried per pose before the pose is skipped (fell off, never at rest)
     drop_settle_s: float = 2.0  # simulated seconds for a dropped object to come to rest
     pick_radius: list[float] = field(default_factory=lambda: [0.45, 0.65])  # object distance from the robot base
@@ -113,7 +113,7 @@ class GraspDataConfig:
     side_clearance: float = 0.005  # side grasps: the shell at least this far above the table
     side_height_spread: float = 0.25  # side grasp height: face centre + U(±spread) × object height
     table_margin: float = 0.02  # the palm never below table + this
-    # trial (approach, close, lift, shake, label)
+    # trial (approach, close, lift, shake, transport, label)
     approach_distance: float = 0.10  # pre-grasp back along palm −x
     approach_s: float = 0.5
     approach_tolerance: float = 0.01  # palm farther than this from the grasp pose after the approach: blocked
@@ -123,6 +123,11 @@ class GraspDataConfig:
     shake_amplitude: float = 0.01  # world x then z sinusoid, one period each (peak 3.6 m/s² at 3 Hz)
     shake_hz: float = 3.0
     hold_s: float = 0.2
+    # transport like the arm's transfer: a min-jerk turn about the base axis (0.8 rad in 2 s at r ≈ 0.55 m:
+    # peak 0.41 m/s, 0.63 m/s², 0.75 rad/s about the vertical), then a hold
+    transport_yaw: float = 0.8  # rad
+    transport_s: float = 2.0
+    transport_tilt_deg: float = 10.0  # the object may turn in the hand by less than this (since the close)
     success_lift: float = 0.05  # the object raised at least this much ...
     min_finger_contacts: int = 2  # ... and touched by at least this many finger links at the end
 
