@@ -5,16 +5,17 @@ This module owns the typed query failure (:class:`MotionError`, :class:`MotionFa
 (joint space, seeding, exact solution paths, waypoints), the search clearance, the dense re-check of a path
 (:meth:`FreePlanner.check_path`: collisions and, optionally, the palm's tilt) and the free query itself:
 
-* RRTConnect (``motion.planner``) within the URDF limits, ``time_limit`` s per query (exact solutions only:
-  OMPL's approximate ones are failures), path simplification, then waypoints ≤ ``WAYPOINT_STEP`` rad apart and a
-  **dense re-check** of the linear interpolation between them at ``recheck_step`` (no robot or carried point moves
-  more than that between checked states, by the lever-arm bound of :meth:`MotionChecker.densify`). A path failing
-  the re-check is planned once more at a finer OMPL resolution.
+* RRTConnect (``motion.planner``) within the URDF limits, ``max_checks`` validity checks per query (exact solutions
+  only: OMPL's approximate ones are failures), path simplification (``simplify_checks`` more), then waypoints
+  ≤ ``WAYPOINT_STEP`` rad apart and a **dense re-check** of the linear interpolation between them at
+  ``recheck_step`` (no robot or carried point moves more than that between checked states, by the lever-arm bound
+  of :meth:`MotionChecker.densify`). A path failing the re-check is planned once more at a finer OMPL resolution.
 * Searches see every obstacle grown by ``search_clearance`` (unless an end is then invalid): their own motion
   checks are coarser than the dense re-check.
 
-OMPL's RNG is seeded per query (``motion.seed + seed`` + the query's index), so the same inputs give the same
-motion (unless a time limit cuts a query short).
+OMPL's RNG is seeded per query (``motion.seed + seed`` + the query's index), and searches and simplification stop on
+a budget of validity checks (:class:`CheckBudget`), never on the clock: the same inputs give the same motion on any
+machine under any load (``time_limit`` is only a backstop against a hanging check).
 """
 
 from __future__ import annotations
@@ -93,15 +94,42 @@ def path_states(path: og.PathGeometric) -> np.ndarray:
     return np.array([read_state(s) for s in path.getStates()])
 
 
-def solution(ss: og.SimpleSetup, limit: float, simplify: float, interpolate: bool = False) -> np.ndarray | None:
-    """Solve within ``limit`` s; the exact path's states (N, 7), simplified for ``simplify`` s (and, with
-    ``interpolate``, interpolated by the space's own interpolation), or None."""
-    ss.solve(float(limit))
+class CheckBudget:
+    """Counts a query's state validity checks: the query's clock. OMPL stops a search or a simplification when
+    its budget of checks is spent, so a query's result is one function of its inputs and seed, however fast or
+    loaded the machine (a time limit made the same trial plan differently under load). ``safety_s`` is only a
+    backstop for a check that hangs: a query it ends is reported as such."""
+
+    def __init__(self, checks: int, safety_s: float) -> None:
+        self.checks, self.safety_s, self.used = int(checks), float(safety_s), 0
+
+    def counted(self, valid: Callable[[Any], bool]) -> Callable[[Any], bool]:
+        """``valid`` counting its calls."""
+
+        def check(state: Any) -> bool:
+            self.used += 1
+            return bool(valid(state))
+
+        return check
+
+    def until(self, more: int) -> ob.PlannerTerminationCondition:
+        """A condition that holds once ``more`` further checks are spent (or ``safety_s`` have passed)."""
+        stop = self.used + int(more)
+        spent = ob.PlannerTerminationCondition(lambda: self.used >= stop)
+        return ob.plannerOrTerminationCondition(spent, ob.timedPlannerTerminationCondition(self.safety_s))
+
+
+def solution(
+    ss: og.SimpleSetup, budget: CheckBudget, simplify_checks: int, interpolate: bool = False
+) -> np.ndarray | None:
+    """Solve within ``budget.checks`` validity checks; the exact path's states (N, 7), simplified with up to
+    ``simplify_checks`` more (and, with ``interpolate``, interpolated by the space's own interpolation), or None."""
+    ss.solve(budget.until(budget.checks))
     if not ss.haveExactSolutionPath():
         return None
-    if simplify > 0:
-        ss.simplifySolution(float(simplify))
     path = ss.getSolutionPath()
+    if simplify_checks > 0:
+        ss.getPathSimplifier().simplify(path, budget.until(simplify_checks))
     if interpolate:
         path.interpolate()
     return path_states(path)
@@ -183,7 +211,7 @@ class FreePlanner:
             with ch.inflated(clearance):
                 path = self._solve_free(q0, q1, ok, resolution)
             if path is None:
-                raise MotionError(reason, f"no exact path within {cfg.time_limit:.1f} s")
+                raise MotionError(reason, f"no exact path within {cfg.max_checks} validity checks")
             path = waypoints(path)
             problem = self.check_path(path, lambda t: allow, vertical, tol) or ""
             if not problem:
@@ -195,7 +223,8 @@ class FreePlanner:
         self._next_seed()
         space = joint_space()
         ss = og.SimpleSetup(space)
-        ss.setStateValidityChecker(lambda s: bool(ok(s[0:7])))
+        budget = CheckBudget(self.cfg.max_checks, self.cfg.time_limit)
+        ss.setStateValidityChecker(budget.counted(lambda s: ok(s[0:7])))
         si = ss.getSpaceInformation()
         si.setStateValidityCheckingResolution(float(resolution))
         start, goal = space.allocState(), space.allocState()
@@ -203,7 +232,7 @@ class FreePlanner:
         goal[0:7] = [float(v) for v in q1]
         ss.setStartAndGoalStates(start, goal)
         ss.setPlanner(self._planner(si))
-        path = solution(ss, self.cfg.time_limit, self.cfg.simplify_time)
+        path = solution(ss, budget, self.cfg.simplify_checks)
         if path is not None:
             path[0], path[-1] = q0, q1
         return path

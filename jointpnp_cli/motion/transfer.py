@@ -23,7 +23,16 @@ from ompl import base as ob
 from ompl import geometric as og
 
 from jointpnp_cli.motion.checker import ARM_LOWER, ARM_UPPER, STRICT, JointVector, MotionChecker
-from jointpnp_cli.motion.free import FreePlanner, MotionError, joint_space, path_states, read_state, solution, waypoints
+from jointpnp_cli.motion.free import (
+    CheckBudget,
+    FreePlanner,
+    MotionError,
+    joint_space,
+    path_states,
+    read_state,
+    solution,
+    waypoints,
+)
 
 CONSTRAINT_TOL = 1e-3  # |F| (≈ tilt, rad) at which a state counts as on the manifold (1e-4: 1.5-2× slower)
 CONSTRAINED_PAD = 1.0  # rad: the constrained search samples joints within start/goal ± this (and the limits)
@@ -112,14 +121,17 @@ class TransferPlanner(FreePlanner):
         css = ob.ProjectedStateSpace(joint_space(lower, upper), con)
         css.setDelta(cfg.constrained_delta)
         csi = ob.ConstrainedSpaceInformation(css)
-        csi.setStateValidityChecker(lambda s: bool(ch.valid(read_state(s))))
+        budget = CheckBudget(cfg.constrained_max_checks, cfg.time_limit)
+        csi.setStateValidityChecker(budget.counted(lambda s: ch.valid(read_state(s))))
         csi.setup()
         problem = "no path within the time limit"
         clearance = self._clearance((start, goal), ch.valid)
         for attempt in range(3):  # the geodesic, a search, a second search if the first one's path failed
-            search = _geodesic if attempt == 0 else self._constrained_search
             with ch.inflated(clearance):
-                found = search(csi, css, start, goal)
+                if attempt == 0:
+                    found = _geodesic(csi, css, start, goal)
+                else:
+                    found = self._constrained_search(csi, css, start, goal, budget)
             if found is None:
                 if attempt == 0:
                     continue
@@ -144,12 +156,13 @@ class TransferPlanner(FreePlanner):
         raise MotionError("no_motion_to_preplace", f"ends projected onto the upright manifolds invalid: {problems}")
 
     def _constrained_search(self, csi: ob.ConstrainedSpaceInformation, css: ob.ProjectedStateSpace,
-                            start: np.ndarray, goal: np.ndarray) -> np.ndarray | None:  # fmt: skip
-        """``constrained_planner`` on the manifold from ``start`` to ``goal`` within ``constrained_time_limit``;
+                            start: np.ndarray, goal: np.ndarray, budget: CheckBudget) -> np.ndarray | None:  # fmt: skip
+        """``constrained_planner`` on the manifold from ``start`` to ``goal`` within ``constrained_max_checks``;
         the simplified path's states (N, 7), geodesically interpolated, or None."""
         self._next_seed()
         ss = og.SimpleSetup(csi)
         ss.setStartAndGoalStates(_constrained_state(css, start), _constrained_state(css, goal))
         ss.setPlanner(self._planner(csi, self.cfg.constrained_planner))
         ss.setup()
-        return solution(ss, self.cfg.constrained_time_limit, self.cfg.simplify_time, interpolate=True)
+        budget.used = 0  # each search gets the whole budget
+        return solution(ss, budget, self.cfg.simplify_checks, interpolate=True)

@@ -179,7 +179,7 @@ def test_free_path_around_a_box_passes_an_independent_dense_check(wall_world, ki
 
 def test_free_paths_repeat_with_the_seed(wall_world) -> None:
     checker, _ = wall_world
-    cfg = MotionConfig(simplify_time=0.0)
+    cfg = MotionConfig(simplify_checks=0)
     a = MotionPlanner(checker, cfg, seed=5).free(Q_LEFT, Q_RIGHT, "x")
     b = MotionPlanner(checker, cfg, seed=5).free(Q_LEFT, Q_RIGHT, "x")
     assert np.array_equal(a, b)

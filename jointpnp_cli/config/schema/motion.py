@@ -10,9 +10,10 @@ class MotionConfig:
     """OMPL joint-space planning against the *perceived* world (DESIGN §6 "Motion")."""
 
     planner: str = "RRTConnect"
-    time_limit: float = 5.0  # s per free-space query (a query that cannot succeed fails after this)
-    constrained_time_limit: float = 5.0  # s per orientation-held transfer query (a hopeless transfer costs ≈ 3×)
-    simplify_time: float = 0.5  # s of path simplification
+    max_checks: int = 60000  # validity checks per free-space search (≈ 5 s; a hopeless query fails after them)
+    constrained_max_checks: int = 15000  # per orientation-held transfer search (≈ 5 s; a hopeless transfer costs ≈ 3×)
+    simplify_checks: int = 3000  # validity checks of path simplification
+    time_limit: float = 120.0  # s: backstop per search against a hanging check (results never depend on the clock)
     check_resolution: float = 0.002  # OMPL validity-checking resolution (fraction of the space extent, 13.99 rad)
     recheck_step: float = 0.01  # m: dense re-check, no robot point moves more than this between checks
     margin: float = 0.005  # m: obstacles are inflated by this in the checker
