@@ -27,14 +27,17 @@ from jointpnp_cli.bench.manifest import (
     read_manifest,
     write_manifest,
 )
-from jointpnp_cli.bench.runner import dask_client, run_grid, trial_grid
+from jointpnp_cli.bench.runner import dask_client, run_grid, scheduler_problems, trial_grid
 from jointpnp_cli.bench.scenes import PAPER_SUITES, load_run_scenes, save_run_scenes, suite_scenes
 from jointpnp_cli.bench.worker import DEFAULT_TRIAL_FN, resolve
-from jointpnp_cli.config.compose import compose, to_config, to_yaml
+from jointpnp_cli.config.compose import compose_checked, to_config, to_yaml
+from jointpnp_cli.config.files import folder_problem
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.errors import InputError
+from jointpnp_cli.errors import InputError, Problem, Problems
+from jointpnp_cli.grasp.model import checkpoint_problems
 from jointpnp_cli.planning.methods.registry import METHOD_NAMES
 from jointpnp_cli.scene.spec import SceneSpec
+from jointpnp_cli.trial.preflight import planner_problems
 
 DEFAULT_TIMEOUT_S = 900.0
 
@@ -71,18 +74,28 @@ def _positive(value: int | None, option: str) -> None:
         raise InputError.single(option, option.lstrip("-"), "a positive whole number", str(value))
 
 
+def _timeout(value: float | None) -> float:
+    timeout = DEFAULT_TIMEOUT_S if value is None else value
+    if not timeout >= 0:  # also NaN
+        raise InputError.single("--timeout", "timeout", "seconds ≥ 0 (0: no limit)", str(timeout))
+    return timeout
+
+
 def spec_from_args(args: BenchmarkArgs) -> BenchmarkSpec:
-    """The spec of a new run from its command line, checked."""
+    """The spec of a new run from its command line, checked (every bad option reported at once)."""
     from jointpnp_cli.scene.generate import SUITES
 
+    found = Problems()
     for value, option in ((args.n_scenes, "--n-scenes"), (args.repeats, "--repeats"), (args.workers, "--workers")):
-        _positive(value, option)
-    timeout = DEFAULT_TIMEOUT_S if args.timeout_s is None else args.timeout_s
-    if timeout < 0:
-        raise InputError.single("--timeout", "timeout", "seconds ≥ 0 (0: no limit)", str(timeout))
+        found.attempt(_positive, value, option)
+    timeout = found.attempt(_timeout, args.timeout_s)
+    suites = found.attempt(_names, args.suite, PAPER_SUITES, SUITES, "--suite")
+    methods = found.attempt(_names, args.method, METHOD_NAMES, METHOD_NAMES, "--method")
+    found.raise_any()
+    assert suites is not None and methods is not None and timeout is not None
     return BenchmarkSpec(
-        suites=_names(args.suite, PAPER_SUITES, SUITES, "--suite"),
-        methods=_names(args.method, METHOD_NAMES, METHOD_NAMES, "--method"),
+        suites=suites,
+        methods=methods,
         n_scenes=args.n_scenes,
         repeats=args.repeats or 1,
         timeout_s=timeout or None,
@@ -99,6 +112,21 @@ def check_trial_fn(path: str) -> None:
         raise InputError.single("--trial-fn", "trial function", "an importable 'module:function'", str(exc)) from None
 
 
+def environment_problems(
+    cfg: Config | None, trial_fn: str, run_dir: Path, scheduler: str | None, option: str = "--out"
+) -> list[Problem]:
+    """What would stop the run after its start: its folder (``option`` names it), the trial function, what the
+    trials need under ``cfg`` (OMPL planners, the grasp checkpoint) and the scheduler."""
+    found = Problems()
+    found.add([folder_problem(run_dir, option, "run folder")])
+    found.attempt(check_trial_fn, trial_fn)
+    if cfg is not None:
+        found.add(planner_problems(cfg) + checkpoint_problems(cfg))
+    if scheduler:
+        found.add(scheduler_problems(scheduler))
+    return found.found
+
+
 @dataclass(frozen=True)
 class Run:
     """A run folder ready to go: its spec, config, scenes and manifest."""
@@ -111,15 +139,20 @@ class Run:
 
 
 def new_run(args: BenchmarkArgs, console: Console) -> Run:
-    """Compose the config, choose the scenes, write ``config.yaml``, the scenes and ``manifest.json``."""
+    """Check everything (one pass, every problem at once), then choose the scenes and write ``config.yaml``,
+    the scenes and ``manifest.json``."""
     from jointpnp_cli.bench.runner import trial_seed
 
-    spec = spec_from_args(args)
-    cfg = compose(list(spec.overrides))
-    run_dir = args.out_dir or default_run_dir(spec.suites)
+    found = Problems()
+    spec = found.attempt(spec_from_args, args)
+    cfg, problems = compose_checked(list(args.overrides))
+    found.add(problems)
+    run_dir = args.out_dir or default_run_dir(spec.suites if spec else PAPER_SUITES)
     if (run_dir / TRIALS).exists() or (run_dir / CONFIG).exists():
-        raise InputError.single(str(run_dir), "--out", "a folder without a run (use --resume to continue one)")
-    check_trial_fn(spec.trial_fn)
+        found.add([Problem(str(run_dir), "--out", "a folder without a run (use --resume to continue one)")])
+    found.add(environment_problems(cfg, args.trial_fn or DEFAULT_TRIAL_FN, run_dir, args.scheduler))
+    found.raise_any()
+    assert spec is not None and cfg is not None
     chosen = {suite: suite_scenes(suite, spec.n_scenes, cfg) for suite in spec.suites}
     run_dir.mkdir(parents=True, exist_ok=True)
     (run_dir / CONFIG).write_text(to_yaml(cfg), encoding="utf-8")
@@ -160,29 +193,34 @@ def _load_config(run_dir: Path) -> Config:
 
 
 def resume_run(args: BenchmarkArgs) -> Run:
-    """Reopen ``args.resume``: its manifest's spec, its ``config.yaml`` and its scene copies."""
+    """Reopen ``args.resume``: its manifest's spec, its ``config.yaml`` and its scene copies (checked first)."""
     run_dir = Path(args.resume or ".")
     manifest = read_manifest(run_dir)
     if manifest is None or "spec" not in manifest:
         raise InputError.single(str(run_dir), "--resume", "a benchmark run folder with manifest.json", "none found")
     spec = BenchmarkSpec.from_json(manifest["spec"])
+    found = Problems()
     if args.overrides:
         expected = "none: a resumed run keeps its config.yaml"
-        raise InputError.single("overrides", "overrides", expected, " ".join(args.overrides))
-    _same(args.out_dir, run_dir, "--out")
-    _same(_split(args.suite), spec.suites, "--suite")
-    _same(_split(args.method), spec.methods, "--method")
-    _same(args.n_scenes, spec.n_scenes, "--n-scenes")
-    _same(args.repeats, spec.repeats, "--repeats")
-    _same(args.timeout_s, spec.timeout_s or 0.0, "--timeout")
-    _same(args.trial_fn, spec.trial_fn, "--trial-fn")
-    check_trial_fn(spec.trial_fn)
-    return Run(run_dir, spec, _load_config(run_dir), load_run_scenes(run_dir, manifest["scenes"]), manifest)
+        found.add([Problem("overrides", "overrides", expected, " ".join(args.overrides))])
+    found.attempt(_same, args.out_dir, run_dir, "--out")
+    found.attempt(_same, _split(args.suite), spec.suites, "--suite")
+    found.attempt(_same, _split(args.method), spec.methods, "--method")
+    found.attempt(_same, args.n_scenes, spec.n_scenes, "--n-scenes")
+    found.attempt(_same, args.repeats, spec.repeats, "--repeats")
+    found.attempt(_same, args.timeout_s, spec.timeout_s or 0.0, "--timeout")
+    found.attempt(_same, args.trial_fn, spec.trial_fn, "--trial-fn")
+    found.attempt(_positive, args.workers, "--workers")
+    cfg = found.attempt(_load_config, run_dir)
+    scenes = found.attempt(load_run_scenes, run_dir, manifest["scenes"])
+    found.add(environment_problems(cfg, spec.trial_fn, run_dir, args.scheduler, "--resume"))
+    found.raise_any()
+    assert cfg is not None and scenes is not None
+    return Run(run_dir, spec, cfg, scenes, manifest)
 
 
 def benchmark(args: BenchmarkArgs, console: Console) -> Path:
     """`pnp benchmark`: run (or resume) the grid, then write the report; returns the run folder."""
-    _positive(args.workers, "--workers")
     run = resume_run(args) if args.resume is not None else new_run(args, console)
     spec = run.spec
     tasks = trial_grid(run.scenes, spec.methods, spec.repeats, run.cfg, run.run_dir, spec.trial_fn, spec.timeout_s)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import logging
 import signal
+import socket
 import threading
 import uuid
 import zlib
@@ -29,6 +30,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from jointpnp_cli.bench.trials_csv import Key, TrialWriter, read_trials
 from jointpnp_cli.bench.worker import TrialTask, failure_record, run_task
 from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.errors import InputError, Problem
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.trial.record import TrialRecord, TrialStatus
 
@@ -42,6 +44,8 @@ LOCAL_DASK = {
     "distributed.scheduler.worker-saturation": 1.0,
 }
 WORKER_DIED = "worker_died"
+CONNECT_TIMEOUT_S = 5.0  # s to reach an external scheduler
+SCHEDULER = "the address of a running Dask scheduler, tcp://HOST:PORT"
 
 
 def trial_seed(base_seed: int, suite: str, scene: str, repeat: int) -> int:
@@ -88,7 +92,7 @@ def dask_client(workers: int, scheduler: str | None = None) -> Iterator[Any]:
     from distributed import Client, LocalCluster, WorkerPlugin
 
     if scheduler:
-        with Client(scheduler) as client:
+        with _connect(Client, scheduler) as client:
             yield client
         return
 
@@ -110,6 +114,41 @@ def dask_client(workers: int, scheduler: str | None = None) -> Iterator[Any]:
     ):
         client.register_plugin(IgnoreInterrupts(), name="pnp-ignore-interrupts")
         yield client
+
+
+def _connect(client_type: Any, address: str) -> Any:
+    """A client of the scheduler at ``address``; one that does not answer soon is an :class:`InputError`."""
+    try:
+        return client_type(address, timeout=f"{CONNECT_TIMEOUT_S:g}s")
+    except (OSError, TimeoutError, ValueError) as exc:
+        why = " ".join(str(exc).split()) or type(exc).__name__
+        raise InputError.single("--scheduler", "scheduler", SCHEDULER, f"{address}: {why}") from None
+
+
+def scheduler_problems(address: str, timeout_s: float = CONNECT_TIMEOUT_S) -> list[Problem]:
+    """Why nothing listens at the Dask scheduler ``address`` (a TCP connection within ``timeout_s``), or []."""
+    from distributed.comm.addressing import parse_address, parse_host_port
+
+    try:
+        protocol, location = parse_address(address)
+        if protocol not in ("tcp", "tls"):
+            return []  # other transports (inproc, ucx) are left to the client's own connection
+        host, port = parse_host_port(location)
+        if not 0 < int(port) < 65536:
+            raise ValueError(port)
+    except (ValueError, TypeError):
+        return [Problem("--scheduler", "scheduler", "an address tcp://HOST:PORT (port 1 to 65535)", address)]
+    try:
+        socket.create_connection((host, int(port)), timeout=timeout_s).close()
+    except TimeoutError:
+        why = f"no answer within {timeout_s:g} s"
+    except ConnectionRefusedError:
+        why = "connection refused"
+    except OSError as exc:
+        why = exc.strerror or str(exc) or type(exc).__name__
+    else:
+        return []
+    return [Problem("--scheduler", "scheduler", SCHEDULER, f"{address}: {why}")]
 
 
 # ----------------------------------------------------------------------------- progress

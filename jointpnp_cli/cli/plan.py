@@ -9,9 +9,9 @@ import typer
 from rich.console import Console
 
 from jointpnp_cli.cli.app import Overrides, app, handles_input_errors, out, quiet_pybullet
-from jointpnp_cli.config.compose import compose
+from jointpnp_cli.cli.validate import Validation
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.scene.spec import SceneSpec, load_scene
+from jointpnp_cli.scene.spec import SceneSpec
 
 
 def plan_scene_file(
@@ -27,15 +27,27 @@ def plan_scene_file(
 
     Returns the exit code: planning only, 0 with a feasible plan and 1 without; executed, 0 when the object was
     grasped and placed, 1 otherwise (the failing stage and its reason are printed)."""
-    from jointpnp_cli.planning.methods.registry import get_method
+    cfg, scene, name, folder = validated(scene_path, method, out_dir, overrides + (["sim.gui=true"] if gui else []))
+    return (_plan_and_execute if execute else _plan_only)(scene, name, cfg, folder, console)
+
+
+def validated(
+    scene_path: Path, method: str | None, out_dir: Path | None, overrides: list[str]
+) -> tuple[Config, SceneSpec, str, Path]:
+    """The config, the scene, the method and the output folder, after one pass over all of them (exit 2 with
+    every problem found, before any world is built)."""
     from jointpnp_cli.trial.plan_only import default_out_dir
 
-    cfg = compose(overrides + (["sim.gui=true"] if gui else []))
-    scene = load_scene(scene_path)
-    name = method or cfg.planning.method
-    get_method(name)
-    folder = out_dir or default_out_dir(scene)
-    return (_plan_and_execute if execute else _plan_only)(scene, name, cfg, folder, console)
+    check = Validation()
+    cfg = check.config(overrides)
+    scene = check.scene(scene_path)
+    name = method or (cfg.planning.method if cfg is not None else None)
+    folder = out_dir or (default_out_dir(scene) if scene is not None else None)
+    check.folder(folder, "--out")
+    check.pipeline(cfg, [name] if name else [])
+    check.done()
+    assert cfg is not None and scene is not None and name is not None and folder is not None
+    return cfg, scene, name, folder
 
 
 def _plan_only(scene: SceneSpec, method: str, cfg: Config, folder: Path, console: Console) -> int:

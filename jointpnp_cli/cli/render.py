@@ -10,10 +10,10 @@ import typer
 from rich.console import Console
 
 from jointpnp_cli.cli.app import OutPng, Overrides, app, handles_input_errors, out, quiet_pybullet
-from jointpnp_cli.config.compose import compose
+from jointpnp_cli.cli.validate import Validation
 from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.scene.spec import SceneSpec, load_scene
+from jointpnp_cli.scene.spec import SceneSpec
 
 if TYPE_CHECKING:
     from jointpnp_cli.perception.sense import Observation
@@ -27,9 +27,13 @@ def render_scene_file(
     from jointpnp_cli.sim.world import World
     from jointpnp_cli.viz.scene import render_scene as draw
 
-    cfg = compose(overrides)
-    scene = load_scene(scene_path)
-    out_png = out_png or REPO_ROOT / "results" / "render" / f"{scene.name}.png"
+    check = Validation()
+    cfg, scene = check.config(overrides), check.scene(scene_path)
+    if scene is not None:
+        out_png = out_png or REPO_ROOT / "results" / "render" / f"{scene.name}.png"
+        check.folder(out_png.parent, "--out")
+    check.done()
+    assert cfg is not None and scene is not None and out_png is not None
     with World.build(scene, cfg) as world:
         obs = sense(world, cfg, np.random.default_rng(cfg.seed)) if clouds or sdf else None
         paths = [draw(world, cfg, out_png, clouds=obs if clouds else None)]

@@ -11,12 +11,13 @@ from rich.console import Console
 from rich.table import Table
 
 from jointpnp_cli.cli.app import Overrides, handles_input_errors, out, quiet_pybullet, scenes_app
-from jointpnp_cli.config.compose import compose
+from jointpnp_cli.cli.validate import Validation
 from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.ranges import SEED_MAX
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError, Problem
 from jointpnp_cli.scene.generate import SUITES, generate_suite, quickstart_scene, write_suite
-from jointpnp_cli.scene.spec import load_scene, save_scene
+from jointpnp_cli.scene.spec import save_scene
 from jointpnp_cli.sim.check import check_scene_physics
 
 
@@ -24,20 +25,22 @@ def generate_scenes(
     suite: str, n: int | None, seed: int | None, out_dir: Path | None, overrides: list[str], console: Console
 ) -> list[Path]:
     """`pnp scenes generate`: write a suite's scenes; returns the files written."""
-    from jointpnp_cli.scene.generate import SUITES, generate_suite, quickstart_scene
-
-    cfg = compose(overrides)
+    check = Validation()
+    cfg = check.config(overrides)
     if suite not in (*SUITES, "quickstart"):
-        raise InputError.single("--suite", "suite", "one of " + ", ".join((*SUITES, "quickstart")), suite)
-    if n is not None and n < 1:
-        raise InputError.single("--n", "n", "a positive number of scenes", str(n))
+        check.add([Problem("--suite", "suite", "one of " + ", ".join((*SUITES, "quickstart")), suite)])
+    check.positive(n, "--n")
+    if seed is not None and not 0 <= seed <= SEED_MAX:
+        check.add([Problem("--seed", "seed", f"a whole number in [0, {SEED_MAX}]", str(seed))])
+    folder = out_dir or REPO_ROOT / "scenes" / ("examples" if suite == "quickstart" else suite)
+    check.folder(folder, "--out")
+    check.done()
+    assert cfg is not None
     start = time.perf_counter()
     if suite == "quickstart":
         scenes = [quickstart_scene(cfg)]
-        folder = out_dir or REPO_ROOT / "scenes" / "examples"
     else:
         scenes = generate_suite(suite, n, cfg.scenes.seed if seed is None else seed, cfg, check_scene_physics)
-        folder = out_dir or REPO_ROOT / "scenes" / suite
     paths = []
     for scene in scenes:
         path = folder / f"{scene.name}.yaml"
@@ -50,36 +53,33 @@ def generate_scenes(
 def scene_files(paths: list[Path]) -> list[Path]:
     """Expand folders into the scene YAML files below them (sorted)."""
     files: list[Path] = []
+    expected = "an existing scene file or folder"
+    missing = [Problem(str(p), "path", expected, "not found") for p in paths if not p.exists()]
+    if missing:
+        raise InputError(missing)
     for path in paths:
-        if path.is_dir():
-            files.extend(sorted(path.rglob("*.yaml")))
-        elif path.exists():
-            files.append(path)
-        else:
-            raise InputError.single(str(path), "path", "an existing scene file or folder", "not found")
+        files.extend(sorted(path.rglob("*.yaml")) if path.is_dir() else [path])
     return files
 
 
 def check_scenes(paths: list[Path], physics: bool, overrides: list[str], console: Console) -> None:
-    """`pnp scenes check`: every problem of every file; raises :class:`InputError` if any."""
-
-    cfg = compose(overrides)
-    files = scene_files(paths)
-    problems: list[Problem] = []
+    """`pnp scenes check`: every problem of every file (and of the config); raises :class:`InputError` if any.
+    The physics check builds the files that validated, and only with a valid config."""
+    check = Validation()
+    cfg = check.config(overrides)
+    files = check.attempt(scene_files, paths) or []
     table = Table("scene", "objects", "result", title=f"{len(files)} scene files")
     for path in files:
-        try:
-            scene = load_scene(path)
-        except InputError as exc:
-            problems.extend(exc.problems)
+        scene = check.scene(path)
+        if scene is None:
             table.add_row(str(path), "-", "[red]invalid[/]")
             continue
-        found = check_scene_physics(scene, cfg) if physics else []
-        problems.extend(Problem(str(path), "physics", "a scene that rests without overlap", f) for f in found)
-        table.add_row(str(path), str(len(scene.objects)), "[red]unstable[/]" if found else "[green]ok[/]")
+        found = check_scene_physics(scene, cfg) if physics and cfg is not None else []
+        check.add(Problem(str(path), "physics", "a scene that rests without overlap", f) for f in found)
+        result = "[red]unstable[/]" if found else ("[green]ok[/]" if cfg is not None else "valid (not built)")
+        table.add_row(str(path), str(len(scene.objects)), result)
     console.print(table)
-    if problems:
-        raise InputError(problems)
+    check.done()
 
 
 @scenes_app.command("generate")

@@ -8,6 +8,30 @@ from typing import Annotated
 import typer
 
 from jointpnp_cli.cli.app import Overrides, app, handles_input_errors, out, quiet_pybullet
+from jointpnp_cli.cli.validate import Validation
+from jointpnp_cli.errors import Problem
+
+
+def validate(out_dir: Path | None, quick: bool, workers: int | None, skip_data: bool, overrides: list[str]) -> None:
+    """One pass over the run's config (with the ``--quick`` profile), its folders and options (exit 2 with every
+    problem found) before the long grasp-data simulation starts."""
+    from jointpnp_cli.grasp.command import resolve_config
+    from jointpnp_cli.grasp.data import data_root
+    from jointpnp_cli.grasp.model import checkpoint_path
+
+    check = Validation()
+    check.positive(workers, "--workers")
+    base = check.config(overrides)
+    if base is not None:
+        folder = out_dir or checkpoint_path(base.grasp.model).parent
+        check.folder(folder, "--out")
+        cfg = check.attempt(resolve_config, overrides, quick, folder)
+        if cfg is not None:
+            check.folder(data_root(cfg), "grasp.data.out_dir")
+            if skip_data and not all((data_root(cfg) / s).is_dir() for s in ("train", "val")):
+                expected = "grasp data of a previous run (train/ and val/ shards); leave out --skip-data to make it"
+                check.add([Problem("--skip-data", "grasp.data.out_dir", expected, f"{data_root(cfg)}: none found")])
+    check.done()
 
 
 @app.command("train-grasp")
@@ -24,5 +48,6 @@ def train_grasp(
     """Simulate grasps, train the voxel grasp classifier and MDN prior, evaluate them, write the checkpoint."""
     from jointpnp_cli.grasp.command import train_grasp as run
 
+    validate(out_dir, quick, workers, skip_data, overrides or [])
     quiet_pybullet()
     run(out_dir, quick, workers, skip_data, overrides or [], out)

@@ -1,117 +1,99 @@
-"""Range checks that the type schema cannot express (every problem found, none raised here)."""
+"""Checks that the type schema cannot express: every numeric field's range (:mod:`jointpnp_cli.config.ranges`),
+the relations between fields, the choices of string fields and the device. Every problem is returned, none
+raised here; paths are checked by :mod:`jointpnp_cli.config.paths_check` where a command needs them."""
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
+import typing
+from typing import Any
 
-from jointpnp_cli.config.device import valid_device
-from jointpnp_cli.config.schema.grasp import (
-    GraspModelConfig,
-    GraspTrainConfig,
-)
-from jointpnp_cli.config.schema.planning import PlanningConfig, SolverConfig
+from jointpnp_cli.config.device import device_problem
+from jointpnp_cli.config.ranges import LISTS, RANGES, UNBOUNDED, ListRange, Range
+from jointpnp_cli.config.schema.grasp import GraspDataConfig
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.config.schema.sim import (
-    SDFConfig,
-)
 from jointpnp_cli.errors import Problem
 
-_POSITIVE = {
-    "sim.camera.width": lambda c: c.sim.camera.width,
-    "sim.camera.height": lambda c: c.sim.camera.height,
-    "sim.camera.per_table": lambda c: c.sim.camera.per_table,
-    "sim.render.width": lambda c: c.sim.render.width,
-    "sim.render.height": lambda c: c.sim.render.height,
-    "sim.physics.time_step": lambda c: c.sim.physics.time_step,
-    "sim.physics.solver_iterations": lambda c: c.sim.physics.solver_iterations,
-    "perception.voxel_dim": lambda c: c.perception.voxel_dim,
-    "perception.voxel_fill": lambda c: c.perception.voxel_fill,
-    "sdf.resolution": lambda c: c.sdf.resolution,
-    "sdf.truncation": lambda c: c.sdf.truncation,
-    "motion.constrained_delta": lambda c: c.motion.constrained_delta,
-    "execution.check_every": lambda c: c.execution.check_every,
+SRC = "config"
+CHOICES: dict[str, tuple[str, ...]] = {
+    "sim.camera.renderer": ("tiny", "opengl"),
+    "sdf.method": ("brushfire", "edt"),
+    "perception.frame_yaw": ("min_area", "world"),
+    "grasp.train.class_weight": ("balanced", "none"),
 }
 
 
 def check(cfg: Config) -> list[Problem]:
-    """Range checks that the type schema cannot express; returns every problem found."""
-    src = "config"
-    problems = [
-        Problem(src, key, "a positive number", str(get(cfg))) for key, get in _POSITIVE.items() if get(cfg) <= 0
-    ]
-    cam = cfg.sim.camera
-    if not 1.0 < cam.fov_deg < 179.0:
-        problems.append(Problem(src, "sim.camera.fov_deg", "a field of view in (1, 179) degrees", str(cam.fov_deg)))
-    if not 0.0 < cam.near < cam.far:
-        problems.append(Problem(src, "sim.camera.near", "0 < near < far", f"{cam.near}, {cam.far}"))
-    if cam.depth_noise_std < 0:
-        problems.append(Problem(src, "sim.camera.depth_noise_std", "≥ 0", str(cam.depth_noise_std)))
-    if cam.renderer not in ("tiny", "opengl"):
-        problems.append(Problem(src, "sim.camera.renderer", "one of tiny, opengl", cam.renderer))
-    if cfg.perception.voxel_fill > cfg.perception.voxel_dim:
-        problems.append(Problem(src, "perception.voxel_fill", "≤ perception.voxel_dim", str(cfg.perception.voxel_fill)))
-    if len(cfg.robot.home) != 7 or not all(math.isfinite(v) for v in cfg.robot.home):
-        problems.append(Problem(src, "robot.home", "7 finite joint angles (rad)", str(cfg.robot.home)))
-    problems += _check_sdf(cfg.sdf)
-    problems += _check_solver(cfg.planning.solver)
-    problems += _check_planning(cfg.planning)
-    problems += _check_grasp_model(cfg.grasp.model, cfg.grasp.train)
-    if not valid_device(cfg.device):
-        problems.append(Problem(src, "device", "auto, cpu, cuda or cuda:N", cfg.device))
+    """Every problem of ``cfg`` that the schema's types let through (ranges, relations, choices, devices)."""
+    problems = [p for key, rng in RANGES.items() if (p := _scalar(key, get(cfg, key), rng))]
+    problems += [p for key, rng in LISTS.items() if (p := _list(key, get(cfg, key), rng))]
+    problems += [p for key in UNBOUNDED if (p := _finite(key, get(cfg, key)))]
+    problems += [Problem(SRC, k, "one of " + ", ".join(c), str(get(cfg, k))) for k, c in CHOICES.items()
+                 if get(cfg, k) not in c]  # fmt: skip
+    problems += _quick_data(cfg.grasp.train.quick.data)
+    problems += relations(cfg)
+    problems += [p for key in ("device", "sdf.device") if (p := device_problem(get(cfg, key), key))]
     return problems
 
 
-def _check_sdf(sdf: SDFConfig) -> list[Problem]:
-    src, out = "config", []
-    if sdf.method not in ("brushfire", "edt"):
-        out.append(Problem(src, "sdf.method", "one of brushfire, edt", sdf.method))
-    if sdf.resolution > 0 and sdf.truncation < 2 * sdf.resolution:
-        out.append(Problem(src, "sdf.truncation", "≥ 2 × sdf.resolution", f"{sdf.truncation}"))
-    if sdf.padding < 0:
-        out.append(Problem(src, "sdf.padding", "≥ 0 (m)", str(sdf.padding)))
-    if sdf.close_voxels < 0:
-        out.append(Problem(src, "sdf.close_voxels", "≥ 0 (voxels)", str(sdf.close_voxels)))
-    if not valid_device(sdf.device):
-        out.append(Problem(src, "sdf.device", "auto, cpu, cuda or cuda:N", sdf.device))
+def get(cfg: Any, key: str) -> Any:
+    """The value at the dotted ``key`` of ``cfg``."""
+    return functools.reduce(getattr, key.split("."), cfg)
+
+
+def _scalar(key: str, value: Any, rng: Range) -> Problem | None:
+    return None if _is_number(value) and rng.holds(float(value)) else Problem(SRC, key, rng.text(), str(value))
+
+
+def _list(key: str, value: Any, rng: ListRange) -> Problem | None:
+    ok = isinstance(value, list) and all(_is_number(v) for v in value) and rng.holds(value)
+    return None if ok else Problem(SRC, key, rng.text(), str(value))
+
+
+def _finite(key: str, value: Any) -> Problem | None:
+    ok = _is_number(value) and math.isfinite(float(value))
+    return None if ok else Problem(SRC, key, "a finite number: " + UNBOUNDED[key], str(value))
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _quick_data(data: dict[str, int]) -> list[Problem]:
+    """``grasp.train.quick.data``: whole-number ``grasp.data`` fields, each within that field's range."""
+    hints = typing.get_type_hints(GraspDataConfig)
+    known = [f.name for f in dataclasses.fields(GraspDataConfig) if hints[f.name] is int]
+    out = []
+    for name, value in data.items():
+        key = f"grasp.train.quick.data.{name}"
+        if name not in known:
+            out.append(Problem(SRC, key, "a whole-number field of grasp.data: " + ", ".join(known), "unknown"))
+        elif p := _scalar(key, value, RANGES[f"grasp.data.{name}"]):
+            out.append(p)
     return out
 
 
-def _check_grasp_model(m: GraspModelConfig, t: GraspTrainConfig) -> list[Problem]:
-    src, out = "config", []
-    if not m.channels or len(m.channels) > 5 or min(m.channels) < 1:
-        out.append(Problem(src, "grasp.model.channels", "1 to 5 positive conv widths", str(m.channels)))
-    if m.components < 1:
-        out.append(Problem(src, "grasp.model.components", "≥ 1", str(m.components)))
-    if m.w_prior < 0:
-        out.append(Problem(src, "grasp.model.w_prior", "≥ 0", str(m.w_prior)))
-    if t.class_weight not in ("balanced", "none"):
-        out.append(Problem(src, "grasp.train.class_weight", "one of balanced, none", t.class_weight))
-    if t.views_per_batch < 1 or t.prior_batch < 1:
-        out.append(Problem(src, "grasp.train.views_per_batch", "≥ 1 (and prior_batch ≥ 1)", str(t.views_per_batch)))
-    return out
+def _rule(ok: bool, key: str, expected: str, got: Any) -> list[Problem]:
+    return [] if ok else [Problem(SRC, key, expected, str(got))]
 
 
-def _check_planning(pl: PlanningConfig) -> list[Problem]:
-    key, out = "planning.", []
-    counts = ("object_points", "grasp_samples", "n_inits", "place_candidates", "yaws", "ik_seeds", "sampling_n")
-    lengths = ("temperature", "prior_cell", "prior_height", "object_spacing", "palm_spacing", "finger_spacing",
-               "stack_tol")  # fmt: skip
-    for name in (*counts, "sampling_grasps", "sampling_refine", *lengths, "shell_spacing"):
-        if getattr(pl, name) <= 0:
-            out.append(Problem("config", key + name, "a positive number", str(getattr(pl, name))))
-    for name in ("w_grasp", "w_place", "w_joint_reg", "rest_band", "upright_tol_deg", "joint_margin"):
-        if getattr(pl, name) < 0:
-            out.append(Problem("config", key + name, "≥ 0", str(getattr(pl, name))))
-    return out
-
-
-def _check_solver(sv: SolverConfig) -> list[Problem]:
-    key, out = "planning.solver.", []
-    for name in ("outer_iters", "inner_iters", "mu0", "mu_max", "tol", "memory"):
-        if getattr(sv, name) <= 0:
-            out.append(Problem("config", key + name, "a positive number", str(getattr(sv, name))))
-    if sv.rho <= 1.0:
-        out.append(Problem("config", key + "rho", "> 1", str(sv.rho)))
-    if not 0.0 < sv.shrink < 1.0:
-        out.append(Problem("config", key + "shrink", "in (0, 1)", str(sv.shrink)))
+def relations(cfg: Config) -> list[Problem]:
+    """Relations between fields (each problem names the field that should change)."""
+    cam, pe, sdf, sv, d = cfg.sim.camera, cfg.perception, cfg.sdf, cfg.planning.solver, cfg.grasp.data
+    out = _rule(cam.near < cam.far, "sim.camera.near", "less than sim.camera.far", f"{cam.near} ≥ {cam.far}")
+    out += _rule(pe.voxel_fill <= pe.voxel_dim, "perception.voxel_fill", "≤ perception.voxel_dim", pe.voxel_fill)
+    out += _rule(sdf.resolution <= 0 or sdf.truncation >= 2 * sdf.resolution, "sdf.truncation",
+                 "≥ 2 × sdf.resolution", sdf.truncation)  # fmt: skip
+    out += _rule(sv.mu0 <= sv.mu_max, "planning.solver.mu0", "≤ planning.solver.mu_max", sv.mu0)
+    out += _rule(d.standoff_min <= d.standoff_max, "grasp.data.standoff_min", "≤ grasp.data.standoff_max",
+                 d.standoff_min)  # fmt: skip
+    out += _rule(d.train_urdfs + d.train_primitives >= 1, "grasp.data.train_urdfs",
+                 "at least one training object (train_urdfs + train_primitives ≥ 1)", d.train_urdfs)  # fmt: skip
+    out += _rule(d.val_urdfs + d.val_primitives >= 1, "grasp.data.val_urdfs",
+                 "at least one validation object (val_urdfs + val_primitives ≥ 1)", d.val_urdfs)  # fmt: skip
+    channels = cfg.grasp.model.channels
+    out += _rule(len(channels) <= 5 and 2 ** len(channels) <= pe.voxel_dim, "grasp.model.channels",
+                 "at most 5 stride-2 convolutions, and 2^layers ≤ perception.voxel_dim", channels)  # fmt: skip
     return out

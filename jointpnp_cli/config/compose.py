@@ -3,6 +3,8 @@ unknown key, a value of the wrong type or out of range, a malformed override) be
 
 from __future__ import annotations
 
+import functools
+
 from hydra import compose as hydra_compose
 from hydra import initialize_config_dir
 from hydra.core.config_store import ConfigStore
@@ -25,8 +27,10 @@ from jointpnp_cli.config.schema.sim import (
 from jointpnp_cli.errors import InputError, Problem
 
 
+@functools.cache
 def register() -> None:
-    """Register the schemas so that the YAML files in ``conf/`` are checked against them."""
+    """Register the schemas so that the YAML files in ``conf/`` are checked against them (once per process:
+    building the structured nodes is a third of a composition's time)."""
     cs = ConfigStore.instance()
     cs.store(name="base_config", node=Config)
     cs.store(group="sim", name="base_sim", node=SimConfig)
@@ -39,9 +43,47 @@ def register() -> None:
     cs.store(group="execution", name="base_execution", node=ExecutionConfig)
 
 
+MAX_SEPARATE = 16  # a failed composition with up to this many overrides retries each alone, to name them all
+
+
 def compose(overrides: list[str] | None = None) -> Config:
-    """Resolve ``conf/config.yaml`` with Hydra ``overrides``; raise :class:`InputError` on any problem."""
-    return to_config(compose_dict(overrides))
+    """Resolve ``conf/config.yaml`` with Hydra ``overrides``; raise :class:`InputError` with every problem."""
+    cfg, problems = compose_checked(overrides)
+    if problems:
+        raise InputError(problems)
+    assert cfg is not None
+    return cfg
+
+
+def compose_checked(overrides: list[str] | None = None) -> tuple[Config | None, list[Problem]]:
+    """The typed config and every problem found: Hydra's (then the config is None; each override is tried
+    alone to name every bad one) or the range checks' (then the config is there, unchecked values and all, for
+    checks that read other fields; use it only when the problems are empty)."""
+    overrides = list(overrides or [])
+    try:
+        node = compose_dict(overrides)
+    except InputError as exc:
+        if len(overrides) < 2 or len(overrides) > MAX_SEPARATE:
+            return None, exc.problems
+        return None, _each_problem(overrides) or exc.problems
+    try:
+        cfg = _typed(node)
+    except InputError as exc:
+        return None, exc.problems
+    return cfg, check(cfg)
+
+
+def _each_problem(overrides: list[str]) -> list[Problem]:
+    """Hydra stops at the first bad override: compose each alone to find every one that fails, then the rest
+    together for the range checks."""
+    problems, good = [], []
+    for override in overrides:
+        try:
+            compose_dict([override])
+            good.append(override)
+        except InputError as exc:
+            problems += exc.problems
+    return problems + compose_checked(good)[1]
 
 
 def compose_dict(overrides: list[str] | None = None) -> DictConfig:
@@ -56,14 +98,20 @@ def compose_dict(overrides: list[str] | None = None) -> DictConfig:
 
 
 def to_config(node: DictConfig) -> Config:
+    """The checked :class:`Config` of a resolved node; :class:`InputError` with every problem."""
+    cfg = _typed(node)
+    problems = check(cfg)
+    if problems:
+        raise InputError(problems)
+    return cfg
+
+
+def _typed(node: DictConfig) -> Config:
     try:
         cfg = OmegaConf.to_object(node)
     except OmegaConfBaseException as exc:
         raise InputError([_problem_from(exc, [])]) from None
     assert isinstance(cfg, Config)
-    problems = check(cfg)
-    if problems:
-        raise InputError(problems)
     return cfg
 
 

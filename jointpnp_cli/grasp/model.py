@@ -20,6 +20,7 @@ and says to run ``pnp train-grasp``.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 import pickle
 import zipfile
@@ -271,7 +272,10 @@ def load_checkpoint(path: Path | str, device: torch.device | str | None = None) 
     Raises :class:`CheckpointError` (naming ``path`` and ``pnp train-grasp``) if the file is missing, unreadable,
     of another format or version, or its weights do not fit its architecture.
     """
-    blob = _read_blob(Path(path))
+    return _model_from(_read_blob(Path(path)), path).to(device or "cpu").eval()
+
+
+def _model_from(blob: dict[str, Any], path: Path | str) -> GraspModel:
     try:
         known = {f.name for f in dataclasses.fields(GraspModelConfig)}
         cfg = GraspModelConfig(**{k: v for k, v in dict(blob["model_config"]).items() if k in known})
@@ -279,7 +283,48 @@ def load_checkpoint(path: Path | str, device: torch.device | str | None = None) 
         model.load_state_dict(blob["state_dict"])
     except (KeyError, TypeError, ValueError, RuntimeError) as exc:
         raise CheckpointError(path, f"incompatible weights or architecture ({_short(exc)})") from None
-    return model.to(device or "cpu").eval()
+    return model
+
+
+def checkpoint_problems(cfg: Config) -> list[Problem]:
+    """Why ``grasp.model.checkpoint`` cannot serve ``cfg`` (cheap after the first call per file), or [].
+
+    The file must exist, be a readable checkpoint of this format whose weights fit its architecture, read the
+    configured voxel grid, and agree with every architecture field of ``grasp.model`` that the configuration sets
+    (a field left at its default takes the checkpoint's value)."""
+    path = checkpoint_path(cfg.grasp.model)
+    try:
+        stat = path.stat()
+    except OSError:
+        return list(CheckpointError(path, "file not found").problems)
+    found = _checked(str(path), stat.st_mtime_ns, stat.st_size)
+    if isinstance(found, tuple):
+        return list(found)
+    out = []
+    if cfg.perception.voxel_dim != VOXEL_DIM:
+        expected = f"{VOXEL_DIM}, the voxel grid of the grasp model {path}"
+        out.append(Problem("config", "perception.voxel_dim", expected, str(cfg.perception.voxel_dim)))
+    default = GraspModelConfig()
+    for name in ARCHITECTURE:
+        mine, theirs = getattr(cfg.grasp.model, name), found.get(name)
+        if mine != getattr(default, name) and mine != theirs:
+            expected = f"{theirs}, as the checkpoint {path} was trained (or a checkpoint trained with {mine})"
+            out.append(Problem("config", f"grasp.model.{name}", expected, str(mine)))
+    return out
+
+
+ARCHITECTURE = ("channels", "feature_dim", "object_hidden", "grasp_hidden", "head_hidden", "prior_hidden", "components")
+
+
+@functools.lru_cache(maxsize=8)
+def _checked(path: str, mtime_ns: int, size: int) -> dict[str, Any] | tuple[Problem, ...]:
+    """The checkpoint's model config once its weights load, else its problems (cached per file version)."""
+    try:
+        blob = _read_blob(Path(path))
+        _model_from(blob, path)
+    except CheckpointError as exc:
+        return tuple(exc.problems)
+    return dict(blob["model_config"])
 
 
 def checkpoint_meta(path: Path | str) -> dict[str, Any]:

@@ -7,6 +7,7 @@ problem found (file, dotted field, what was expected). Fields beyond the schema 
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -135,7 +136,9 @@ def load_scene(path: str | Path) -> SceneSpec:
     if not path.is_file():
         raise InputError.single(src, "file", "an existing scene YAML file", "no such file")
     try:
-        data = read_yaml(path.read_text())
+        data = read_yaml(path.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, OSError) as exc:
+        raise InputError.single(src, "file", "a readable UTF-8 text file", type(exc).__name__) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark else "file"
@@ -171,8 +174,7 @@ def parse_scene(data: Any, src: str = "<scene>", path: Path | None = None) -> Sc
         extra={k: val for k, val in data.items() if k not in _TOP_KEYS},
         path=path,
     )
-    if not v.problems:
-        _check_references(v, scene)
+    _check_references(v, scene)
     if v.problems:
         raise InputError(v.problems)
     return scene
@@ -274,32 +276,45 @@ def _pixels(v: FieldReader, d: dict, key: str, fld: str, default: int) -> int:
 
 
 def _check_references(v: FieldReader, scene: SceneSpec) -> None:
-    """Cross-field checks: unique names, known tables and models, objects on their tables."""
+    """Cross-field checks: unique names, known tables and models, objects on their tables. They run on what
+    parsed even when other fields did not (a field that failed to parse is not checked again), so a file's
+    problems are all reported at once."""
     from jointpnp_cli.scene.objects import check_model
 
-    tables = {t.name: t for t in scene.tables}
+    tables = {t.name: t for t in scene.tables if t.name}
     _unique(v, [t.name for t in scene.tables], "tables")
     _unique(v, [o.name for o in scene.objects], "objects")
     for i, obj in enumerate(scene.objects):
         fld = f"objects[{i}]"
-        if obj.on not in tables:
+        if obj.on and obj.on not in tables and scene.tables:
             v.fail(f"{fld}.on", "the name of a table: " + ", ".join(tables), obj.on)
-        elif not tables[obj.on].contains(obj.xy):
+        elif obj.on in tables and _finite(obj.xy) and _usable(tables[obj.on]) and not tables[obj.on].contains(obj.xy):
             v.fail(f"{fld}.xy", f"a point on table {obj.on} (x, y within {_fmt(tables[obj.on].bounds())})", obj.xy)
-        expected = check_model(obj.model, scene.base_dir)
+        expected = check_model(obj.model, scene.base_dir) if obj.model else None
         if expected:
             v.fail(f"{fld}.model", expected, obj.model)
     _check_task(v, scene, tables)
 
 
+def _finite(values: tuple[float, ...]) -> bool:
+    return all(math.isfinite(x) for x in values)
+
+
+def _usable(table: TableSpec) -> bool:
+    """A table whose footprint parsed (finite centre, positive size)."""
+    return _finite(table.center) and _finite(table.size) and min(table.size) > 0
+
+
 def _check_task(v: FieldReader, scene: SceneSpec, tables: dict[str, TableSpec]) -> None:
     task = scene.task
-    if task.region and task.region not in tables:
+    if task.region and task.region not in tables and scene.tables:
         v.fail("task.region", "the name of a table: " + ", ".join(tables), task.region)
     names = {o.name for o in scene.objects}
     for i, name in enumerate(task.sequence):
-        if name not in names:
+        if name not in names and scene.objects:
             v.fail(f"task.sequence[{i}]", "the name of an object in objects", name)
+    if not scene.objects:
+        return  # objects itself is the problem (reported where it was read)
     picks = [o.name for o in scene.objects if o.role == "pick"]
     if not picks and not task.sequence:
         v.fail("objects", "one object with role: pick", "none")
@@ -310,7 +325,7 @@ def _check_task(v: FieldReader, scene: SceneSpec, tables: dict[str, TableSpec]) 
 def _unique(v: FieldReader, names: list[str], fld: str) -> None:
     seen: set[str] = set()
     for i, name in enumerate(names):
-        if name in seen:
+        if name and name in seen:
             v.fail(f"{fld}[{i}].name", "a name not used by another entry", name)
         seen.add(name)
 

@@ -84,7 +84,36 @@ def test_all_problems_reported_at_once() -> None:
     data["task"]["cost"] = "x"
     with pytest.raises(InputError) as info:
         parse_scene(data, "bad.yaml")
-    assert {"objects[0].xy", "task.cost"} <= {p.field for p in info.value.problems}
+    assert {"objects[0].xy", "objects[1].model", "task.cost"} <= {p.field for p in info.value.problems}
+
+
+def test_unknown_model_reported_together_with_malformed_fields() -> None:
+    """The issue's case: one object with both an unknown model and a malformed xy names both; the reference
+    checks (tables, regions, models) run on whatever parsed, next to the fields that did not."""
+    data = _with("objects.0.xy", [0.1, "x"])
+    data["objects"][0]["model"] = "ycb/no_such_thing"
+    data["objects"][1]["on"] = "no_table"
+    data["objects"][1]["yaw"] = "sideways"
+    data["task"]["region"] = "elsewhere"
+    data["tables"][1]["size"] = [0.8]
+    with pytest.raises(InputError) as info:
+        parse_scene(data, "bad.yaml")
+    fields = [p.field for p in info.value.problems]
+    expected = ["objects[0].xy", "objects[0].model", "objects[1].on", "objects[1].yaw", "task.region",
+                "tables[1].size"]  # fmt: skip
+    assert set(expected) <= set(fields), fields
+    assert len(fields) == len(set(fields)), "no field reported twice"
+
+
+def test_a_field_that_failed_to_parse_is_not_checked_again() -> None:
+    data = _with("objects.0.on", 7)  # not a string: reported once, not also as an unknown table
+    with pytest.raises(InputError) as info:
+        parse_scene(data, "bad.yaml")
+    assert [p.field for p in info.value.problems] == ["objects[0].on"]
+    data = _with("tables", "none")  # no tables at all: the objects' tables are not reported one by one
+    with pytest.raises(InputError) as info:
+        parse_scene(data, "bad.yaml")
+    assert [p.field for p in info.value.problems] == ["tables"]
 
 
 def test_duplicate_names_and_second_pick_need_sequence() -> None:
@@ -105,6 +134,10 @@ def test_malformed_yaml_and_missing_file(tmp_path: Path) -> None:
         load_scene(bad)
     with pytest.raises(InputError, match="no such file"):
         load_scene(tmp_path / "absent.yaml")
+    binary = tmp_path / "binary.yaml"
+    binary.write_bytes(b"\xff\xfe\x00name: x")
+    with pytest.raises(InputError, match="UTF-8"):
+        load_scene(binary)
 
 
 def test_save_load_round_trip(tmp_path: Path) -> None:
