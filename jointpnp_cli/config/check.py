@@ -1,6 +1,6 @@
 """Checks that the type schema cannot express: every numeric field's range (:mod:`jointpnp_cli.config.ranges`),
 the relations between fields, the choices of string fields and the device. Every problem is returned, none
-raised here; paths are checked by :mod:`jointpnp_cli.config.paths_check` where a command needs them."""
+raised here; paths are checked by :mod:`jointpnp_cli.config.files` where a command needs them."""
 
 from __future__ import annotations
 

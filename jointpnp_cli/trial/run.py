@@ -22,6 +22,7 @@ When motion planning fails for the best plan, the method's next feasible solutio
 from __future__ import annotations
 
 import time
+import traceback
 from dataclasses import replace
 from pathlib import Path
 
@@ -30,8 +31,10 @@ import numpy as np
 from jointpnp_cli.config.compose import to_yaml
 from jointpnp_cli.config.device import torch_threads
 from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.errors import InputError
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.sim.world import World
+from jointpnp_cli.trial.faults import ERROR_FILE, failed, mark_explosion
 from jointpnp_cli.trial.record import Trial, TrialRecord, TrialStatus
 from jointpnp_cli.trial.report import write_outcome
 from jointpnp_cli.trial.sequence import run_sequence
@@ -48,13 +51,40 @@ def run_trial(
 def trial(
     scene: SceneSpec, method: str, cfg: Config, seed: int, out_dir: Path | None = None, suite: str = "", repeat: int = 0
 ) -> Trial:
-    """Plan ``scene`` with ``method`` and execute the plan in PyBullet; files go to ``out_dir`` when given."""
+    """Plan ``scene`` with ``method`` and execute the plan in PyBullet; files go to ``out_dir`` when given.
+
+    A fault inside the trial is its row, never a crash: an unexpected exception (OMPL, PyBullet, torch, …) gives
+    an ``error`` record (:func:`failed`, the traceback in ``<out_dir>/error.txt``), physics that blew up gives
+    an ``exec_failed`` record ``exploded`` in the phase where it did (:func:`mark_explosion`). Bad input
+    (:class:`~jointpnp_cli.errors.InputError`) is not a fault of the trial and propagates."""
     times: dict[str, float] = {}
     start = time.perf_counter()
     base = TrialRecord(
         suite or scene.suite, scene.name, method, repeat, seed, TrialStatus.OK, n_clutter=n_clutter(scene)
     )
     result = Trial(base)
+    try:
+        _run(scene, method, cfg, seed, out_dir, result, times)
+    except InputError:
+        raise
+    except Exception as exc:  # a fault of this trial: a row, not a crashed benchmark
+        failed(result, exc, out_dir, len(scene.pick_objects))
+    mark_explosion(result)
+    times["total"] = time.perf_counter() - start
+    if result.steps:  # the stages' times are the steps' sums already
+        result.record = replace(result.record, total_time_s=times["total"])
+    else:
+        result.record = with_times(result.record, times)
+    if out_dir is not None:
+        _write_outcome(result, out_dir)
+    return result
+
+
+def _run(
+    scene: SceneSpec, method: str, cfg: Config, seed: int, out_dir: Path | None, result: Trial,
+    times: dict[str, float],
+) -> None:  # fmt: skip
+    """The trial's work, filling ``result`` (see the module docstring)."""
     if out_dir is not None:
         out_dir.mkdir(parents=True, exist_ok=True)
         (out_dir / "config.yaml").write_text(to_yaml(cfg))
@@ -67,14 +97,15 @@ def trial(
             _run_stages(world, scene, picks[0], method, cfg, seed, out_dir, result, times)
         else:
             run_sequence(world, scene, picks, method, cfg, seed, out_dir, result)
-    times["total"] = time.perf_counter() - start
-    if result.steps:  # the stages' times are the steps' sums already
-        result.record = replace(result.record, total_time_s=times["total"])
-    else:
-        result.record = with_times(result.record, times)
-    if out_dir is not None:
+
+
+def _write_outcome(result: Trial, out_dir: Path) -> None:
+    """``outcome.json``; a trial whose results cannot be written says so in ``error.txt`` (its row stays)."""
+    try:
         result.files.append(write_outcome(result, out_dir))
-    return result
+    except Exception as exc:
+        with (out_dir / ERROR_FILE).open("a", encoding="utf-8") as fh:
+            fh.write("writing outcome.json failed:\n" + "".join(traceback.format_exception(exc)))
 
 
 def _run_stages(

@@ -11,8 +11,7 @@ from typing import Any
 
 import pytest
 import torch
-from click.testing import Result
-from typer.testing import CliRunner
+from typer.testing import CliRunner, Result
 
 from jointpnp_cli.cli.main import app
 from jointpnp_cli.config.paths import REPO_ROOT

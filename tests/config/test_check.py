@@ -23,7 +23,7 @@ from jointpnp_cli.errors import InputError, Problem
 NUMBER = (int, float)
 
 
-def numeric_fields(cls: type = Config, prefix: str = "") -> dict[str, Any]:
+def numeric_fields(cls: Any = Config, prefix: str = "") -> dict[str, Any]:
     """Every numeric (or list/dict of numbers) leaf of the schema, dotted path → type."""
     out: dict[str, Any] = {}
     hints = typing.get_type_hints(cls)
@@ -36,7 +36,7 @@ def numeric_fields(cls: type = Config, prefix: str = "") -> dict[str, Any]:
     return out
 
 
-def with_value(cfg: Config, key: str, value: Any) -> Config:
+def with_value(cfg: Any, key: str, value: Any) -> Any:
     """``cfg`` with the dotted field ``key`` set to ``value`` (a copy)."""
     head, _, rest = key.partition(".")
     if not rest:
