@@ -53,6 +53,7 @@ PHASES = (
     "descend",
     "touchdown",
     "relax",
+    "unload",
     "open",
     "retract",
     "to_home",
@@ -60,6 +61,8 @@ PHASES = (
 )  # fmt: skip (to_home: only when the motion has one)
 SUPPORT_BAND = 0.01  # m: contacts this close to the carried object's lowest point hold it up
 GUARD_EVERY = 4  # physics steps between the guarded descent's support checks (60 Hz)
+UNLOAD_STEP = 0.0005  # m of palm travel per step of backing off a pressed placement
+UNLOAD_FACTOR = 1.2  # the support may push with this × the object's weight (the hand no longer presses)
 CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
 
 
@@ -92,6 +95,7 @@ class _Phase:
     err_sq: float = 0.0
     err_end: float = 0.0
     peak_speed: float = 0.0
+    pick_peak_speed: float = 0.0
 
     def track(self, err: np.ndarray) -> None:
         """Add one step's tracking error ``err`` (7,) rad."""
@@ -148,8 +152,9 @@ class _Runner:
         q = np.array([s[0] for s in self.client.getJointStates(self.robot, self.world.arm_joints)])
         ph.track(np.abs(q - self.q_cmd))
         if ph.steps % self.ex.check_every == 0:
-            speeds = [self.world.object_speed(n) for n in self.world.body_ids]
-            ph.peak_speed = max(ph.peak_speed, *speeds, 0.0)
+            speeds = {n: self.world.object_speed(n) for n in self.world.body_ids}
+            ph.peak_speed = max(ph.peak_speed, *speeds.values(), 0.0)
+            ph.pick_peak_speed = max(ph.pick_peak_speed, speeds[self.pick])
         if self.hook is not None and self.step_count % self.hook_every == 0:
             self.hook(StepInfo(ph.name, self.step_count, self.step_count * self.dt, self.world, self.hand))
 
@@ -164,7 +169,7 @@ class _Runner:
             PhaseRecord(
                 ph.name, ph.steps * self.dt, time.perf_counter() - ph.wall0, self.world.object_poses(),
                 self.hand.finger_contacts(self.body), ph.err_max, math.sqrt(ph.err_sq / (7 * n)), ph.err_end,
-                self.palm_error(), ph.peak_speed,
+                self.palm_error(), ph.peak_speed, ph.pick_peak_speed,
             )
         )  # fmt: skip
         self._current = None
@@ -220,17 +225,47 @@ class _Runner:
         ``touchdown_speed`` until the carried object touches something other than the hand (or ``touchdown`` m
         more), so that it is released resting rather than dropped from the planned height (≤ the rest band)."""
         self.begin("touchdown")
-        length = descend.length_m or 0.0
-        if len(descend.q) >= 2 and length > 0 and self.ex.touchdown > 0 and not self.supported():
-            step = (descend.q[-1] - descend.q[0]) / length  # rad per metre of palm travel, near the end
-            n = max(1, round(self.ex.touchdown / self.ex.touchdown_speed / self.dt))
-            for k in range(1, n + 1):
-                self.command(descend.q[-1] + step * self.ex.touchdown * k / n, step * self.ex.touchdown_speed)
-                self.step()
-                if k % GUARD_EVERY == 0 and self.supported():
-                    break
+        if not self.supported():
+            self._lower(descend, self.ex.touchdown, until_supported=True)
         self.command(self.world.arm_q(), np.zeros(7))
         self.end()
+
+    def unload(self, descend: Segment) -> None:
+        """With the squeeze relaxed, back the hand off up the descent (``UNLOAD_STEP`` m at a time, at most
+        ``touchdown`` m) while the support pushes the object up with more than ``UNLOAD_FACTOR`` × its weight: the
+        palm stops pressing it down (a wrist force sensor's guarded move), so nothing springs back on release."""
+        self.begin("unload")
+        length = descend.length_m or 0.0
+        if len(descend.q) < 2 or length <= 0:
+            self.end()
+            return
+        up = (descend.q[0] - descend.q[-1]) / length  # rad per metre of palm travel back up
+        weight = self.client.getDynamicsInfo(self.body, -1)[0] * 9.81
+        for _ in range(round(self.ex.touchdown / UNLOAD_STEP)):
+            if self.support_force() <= UNLOAD_FACTOR * weight:
+                break
+            self.command(self.q_cmd + up * UNLOAD_STEP, np.zeros(7))
+            for _ in range(GUARD_EVERY):
+                self.step()
+        self.end()
+
+    def support_force(self) -> float:
+        """Total normal force (N) on the carried object from bodies other than the robot."""
+        return float(sum(c[9] for c in self.client.getContactPoints(bodyA=self.body) if c[2] != self.robot))
+
+    def _lower(self, descend: Segment, distance: float, until_supported: bool = True) -> None:
+        """Move on down the descent's last joint-space direction by up to ``distance`` m of palm travel."""
+        length = descend.length_m or 0.0
+        if len(descend.q) < 2 or length <= 0 or distance <= 0:
+            return
+        step = (descend.q[-1] - descend.q[0]) / length  # rad per metre of palm travel, near the end
+        q0 = self.q_cmd
+        n = max(1, round(distance / self.ex.touchdown_speed / self.dt))
+        for k in range(1, n + 1):
+            self.command(q0 + step * distance * k / n, step * self.ex.touchdown_speed)
+            self.step()
+            if until_supported and k % GUARD_EVERY == 0 and self.supported():
+                break
 
     def supported(self) -> bool:
         """The carried object rests on something: it touches a body other than the robot within ``SUPPORT_BAND``
@@ -312,9 +347,10 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
     run.touchdown(motion.descend)
     hand.relax()
     run.still("relax", ex.relax_s)
+    run.unload(motion.descend)
     hand.open()
     run.grip = None
-    run.still("open", ex.open_s)
+    run.still("open", max(ex.open_s, hand.opening_time()))
     retract = motion.retract
     retracted = run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))
     if retracted and motion.to_home is not None:

@@ -21,7 +21,7 @@ class PhaseRecord:
     joint's error at the end, ``tracking_end``; ``palm_error_m``: the palm's distance (m) from where the
     commanded joints would put it, at the phase end; ``peak_speed``: the fastest object's linear speed (m/s),
     sampled every ``execution.check_every`` steps (> ``execution.explosion_speed``: a simulation artefact, not a
-    real motion)."""
+    real motion); ``pick_peak_speed``: the pick object's own, sampled alike."""
 
     name: str
     sim_s: float
@@ -33,6 +33,7 @@ class PhaseRecord:
     tracking_end: float
     palm_error_m: float
     peak_speed: float
+    pick_peak_speed: float = 0.0
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -40,6 +41,7 @@ class PhaseRecord:
             "finger_contacts": list(self.finger_contacts), "tracking_max_rad": self.tracking_max,
             "tracking_rms_rad": self.tracking_rms, "tracking_end_rad": self.tracking_end,
             "palm_error_m": self.palm_error_m, "peak_speed_m_s": self.peak_speed,
+            "pick_peak_speed_m_s": self.pick_peak_speed,
         }  # fmt: skip
 
 
@@ -87,6 +89,24 @@ class Execution:
     def exploded(self) -> bool:
         return self.peak_speed > self.explosion_speed
 
+    @property
+    def release_peak_speed(self) -> float:
+        """The pick object's peak speed (m/s) from touchdown to the end of the settling; NaN without a touchdown."""
+        after = self._after_touchdown()
+        return max((p.pick_peak_speed for p in after), default=0.0) if after else float("nan")
+
+    @property
+    def release_shift(self) -> float:
+        """How far (m) the pick object moved from where it came to rest at touchdown to the end of the settling."""
+        touchdown = self.phase("touchdown")
+        if touchdown is None:
+            return float("nan")
+        return float(((self.final_poses[self.pick].position - touchdown.poses[self.pick].position) ** 2).sum() ** 0.5)
+
+    def _after_touchdown(self) -> tuple[PhaseRecord, ...]:
+        names = [p.name for p in self.phases]
+        return self.phases[names.index("touchdown") :] if "touchdown" in names else ()
+
     def phase(self, name: str) -> PhaseRecord | None:
         """The record of phase ``name``, None when it was not reached."""
         return next((p for p in self.phases if p.name == name), None)
@@ -97,5 +117,6 @@ class Execution:
             "stopped_in": self.stopped_in, "stop_reason": self.stop_reason, "sim_s": self.sim_s,
             "wall_s": self.wall_s, "tracking_max_rad": self.tracking_max, "start_offset_rad": self.start_offset,
             "peak_speed_m_s": self.peak_speed, "exploded": self.exploded,
+            "release_peak_speed_m_s": self.release_peak_speed, "release_shift_m": self.release_shift,
             "phases": [p.to_json() for p in self.phases],
         }  # fmt: skip

@@ -167,6 +167,12 @@ class HandController:
         self._proximals(s.open_target, s.open_force, s.open_velocity)
         self.command = "open"
 
+    def opening_time(self) -> float:
+        """Seconds the proximals need from where they are to ``open_target`` at ``open_velocity`` (+ 0.2 s)."""
+        angles = [state[0] for state in self._joint_states(self.body, self.proximal_joints)]
+        s = self.settings
+        return max(abs(a - s.open_target) for a in angles) / s.open_velocity + 0.2
+
     def release_distals(self) -> None:
         """Turn the distal motors off (a tiny velocity-motor force that acts as joint friction)."""
         for j in self.distal_joints:

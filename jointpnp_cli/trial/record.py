@@ -96,6 +96,8 @@ class TrialRecord:
     steps_grasped: int = 0  # steps whose grasp succeeded (a sequence stops at the first failed step)
     steps_placed: int = 0  # steps whose placement succeeded; place_success = all ``steps`` placed
     failed_step: int = -1  # index of the step that failed (-1: none failed)
+    release_peak_speed_m_s: float = math.nan  # the pick object's peak speed from touchdown to the end of settling
+    release_shift_m: float = math.nan  # its displacement over the same span (m)
 
     def __post_init__(self) -> None:  # a plain string (a CSV cell) becomes its enum; an unknown one is an error
         object.__setattr__(self, "status", TrialStatus(self.status))

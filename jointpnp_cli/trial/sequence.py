@@ -46,7 +46,9 @@ def sequence_record(base: TrialRecord, steps: Sequence[TrialRecord], length: int
         placement_likelihood=sum(s.placement_likelihood if s.place_success else 0.0 for s in steps) / length,
         planned_likelihood=_mean(s.planned_likelihood for s in steps),
         grasp_probability=_mean(s.grasp_probability for s in steps),
-        max_violation=max((s.max_violation for s in steps if not math.isnan(s.max_violation)), default=math.nan),
+        max_violation=_max(s.max_violation for s in steps),
+        release_peak_speed_m_s=_max(s.release_peak_speed_m_s for s in steps),
+        release_shift_m=_max(s.release_shift_m for s in steps),
         steps=length,
         steps_grasped=grasped,
         steps_placed=placed,
@@ -55,6 +57,11 @@ def sequence_record(base: TrialRecord, steps: Sequence[TrialRecord], length: int
     sums: dict[str, Any] = {name: sum(getattr(s, name) for s in steps) for name in SUMMED}
     sums |= {name: _total(getattr(s, name) for s in steps) for name in TIMES}
     return replace(out, **sums)
+
+
+def _max(values: Iterable[float]) -> float:
+    """The largest of the values that are not NaN (NaN when none is)."""
+    return max((v for v in values if not math.isnan(v)), default=math.nan)
 
 
 def _mean(values: Iterable[float]) -> float:

@@ -141,6 +141,8 @@ def _execute(
         failure_stage=FailureStage(outcome.failure_stage),
         failure_reason=outcome.failure_reason,
         knocked_over=len(outcome.knocked_over),
+        release_peak_speed_m_s=result.execution.release_peak_speed,
+        release_shift_m=result.execution.release_shift,
         target_distance_m=_target_distance(scene, outcome.object_pose),
     )
 

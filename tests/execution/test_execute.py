@@ -223,6 +223,7 @@ def test_pick_and_place_of_a_box_succeeds(quickstart: PickPlaceMotion, cfg: Conf
         assert ex.phase("settle").finger_contacts == ()  # type: ignore[union-attr]  # released
         assert ex.tracking_max < 0.02 and max(p.palm_error_m for p in ex.phases) < 0.002
         assert ex.sim_s == pytest.approx(sum(p.sim_s for p in ex.phases)) and ex.wall_s > 0
+        assert ex.release_peak_speed <= 0.05 and ex.release_shift < 0.01  # released where it was put
         assert all(held["transfer"]) and not any(held["to_pregrasp"]) and not any(held["settle"])
         assert len(held["transfer"]) == pytest.approx(transfer.sim_s * 240 / 8, abs=2)
         # the same physical result judged against a region that excludes it
@@ -309,3 +310,22 @@ def test_a_box_put_down_tilted_falls_over(kin: ArmKinematics, cfg: Config) -> No
         assert r.execution.completed and out.grasp_success and not out.place_success
         assert (out.failure_stage, out.failure_reason) == ("place", "fell_over")
         assert out.tilt_deg > 60.0 and out.placement_likelihood == 0.0
+
+
+@pytest.mark.sim
+def test_a_tall_box_between_two_neighbours_is_released_without_disturbing_it(
+    quickstart: PickPlaceMotion, cfg: Config
+) -> None:
+    """The sugar box (0.175 m tall, 0.04 m thin) set down between two chips cans 1.75 cm from its long sides: the
+    release (touchdown → relax → open → retract → settle) leaves it standing where it was put."""
+    scene = load_scene(QUICKSTART)
+    cans = tuple(
+        ObjectSpec(f"can{k}", "ycb/chips_can", "place_table", (PLACE_XY[0] + dx, PLACE_XY[1]), 0.0, "clutter")
+        for k, dx in enumerate((-0.10, 0.10))
+    )
+    scene = replace(scene, objects=(*(o for o in scene.objects if o.role == "pick"), *cans))
+    with executed(quickstart, cfg, scene) as r:
+        ex, out = r.execution, r.outcome
+        assert out.place_success and out.knocked_over == (), out
+        assert ex.release_peak_speed <= 0.05, [(p.name, p.pick_peak_speed) for p in ex.phases]
+        assert ex.release_shift < 0.01 and out.tilt_deg < 5.0
