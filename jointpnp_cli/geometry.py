@@ -7,10 +7,13 @@ Quaternions are ``(x, y, z, w)`` (PyBullet's order). Euler angles are fixed-axis
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TypeVar
 
 import numpy as np
 import torch
 from scipy.spatial.transform import Rotation
+
+ArrayT = TypeVar("ArrayT", np.ndarray, torch.Tensor)
 
 ArrayLike = np.ndarray | list[float] | tuple[float, ...]
 
@@ -48,10 +51,10 @@ def make_transform(position: ArrayLike, quat: ArrayLike = (0.0, 0.0, 0.0, 1.0)) 
     return T
 
 
-def invert_transform(T: np.ndarray) -> np.ndarray:
-    """Inverse of a rigid transform (…, 4, 4) without a general matrix inverse."""
-    out = np.zeros_like(T)
-    rot_t = np.swapaxes(T[..., :3, :3], -1, -2)
+def invert_transform(T: ArrayT) -> ArrayT:
+    """Inverse of rigid transforms (…, 4, 4), numpy arrays or torch tensors, without a general matrix inverse."""
+    out = torch.zeros_like(T) if isinstance(T, torch.Tensor) else np.zeros_like(T)
+    rot_t = T[..., :3, :3].swapaxes(-1, -2)
     out[..., :3, :3] = rot_t
     out[..., :3, 3] = -(rot_t @ T[..., :3, 3:4])[..., 0]
     out[..., 3, 3] = 1.0
@@ -95,6 +98,16 @@ class Pose:
 
 
 # ----------------------------------------------------------------------------- torch
+
+
+def matrix_to_euler_t(rot: torch.Tensor) -> torch.Tensor:
+    """Fixed-axis XYZ angles ``(..., 3)`` of rotations ``(..., 3, 3)`` (R = Rz(yaw)·Ry(pitch)·Rx(roll)), the branch
+    pitch ∈ [−π/2, π/2] (scipy's ``as_euler("xyz")``); differentiable except exactly at pitch = ±π/2 (straight
+    down or up), where roll and yaw are not separately defined. atan2 of the pitch keeps full precision near it."""
+    roll = torch.atan2(rot[..., 2, 1], rot[..., 2, 2])
+    pitch = torch.atan2(-rot[..., 2, 0], torch.hypot(rot[..., 0, 0], rot[..., 1, 0]))
+    yaw = torch.atan2(rot[..., 1, 0], rot[..., 0, 0])
+    return torch.stack([roll, pitch, yaw], dim=-1)
 
 
 def euler_to_matrix_t(rpy: torch.Tensor) -> torch.Tensor:

@@ -20,7 +20,6 @@ outcome can be judged.
 
 from __future__ import annotations
 
-import functools
 import math
 import time
 from collections.abc import Callable
@@ -36,12 +35,13 @@ from jointpnp_cli.execution.timing import sample_segment
 from jointpnp_cli.geometry import Pose, quat_to_matrix
 from jointpnp_cli.motion.trajectory import PickPlaceMotion, Segment
 from jointpnp_cli.robot import iiwa7_reflex as robot
+from jointpnp_cli.robot.kinematics import arm_kinematics
 from jointpnp_cli.scene.bullet import pybullet
 from jointpnp_cli.sim.hand import HandController, link_index
 from jointpnp_cli.sim.world import World
 
 if TYPE_CHECKING:
-    from jointpnp_cli.robot.kinematics import ArmKinematics
+    pass
 
 PHASES = (
     "to_pregrasp",
@@ -185,7 +185,7 @@ class _Runner:
         import torch
 
         with torch.no_grad():
-            target = _kinematics().fk(torch.as_tensor(self.q_cmd, dtype=torch.float64))[:3, 3].numpy()
+            target = arm_kinematics().fk(torch.as_tensor(self.q_cmd, dtype=torch.float64))[:3, 3].numpy()
         return float(np.linalg.norm(target - self.palm_pose().position))
 
     def object_in_palm(self) -> np.ndarray:
@@ -291,13 +291,6 @@ class _Runner:
                 break
         self.end()
         return not self.stop_reason
-
-
-@functools.lru_cache(maxsize=1)
-def _kinematics() -> ArmKinematics:
-    from jointpnp_cli.robot.kinematics import ArmKinematics
-
-    return ArmKinematics()
 
 
 # ----------------------------------------------------------------------------- execute

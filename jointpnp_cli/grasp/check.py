@@ -10,7 +10,9 @@ indices from ``POSE_OFFSET`` so they differ from the data's poses), part a's ben
 * **heuristic**: one grasp of the data sampler (:func:`~jointpnp_cli.grasp.sampler.sample_for_frame`), one trial.
 
 Both methods get the same number of trials on the same poses; the report has both success rates, their
-Wilson 95% intervals, the paired counts and an exact McNemar p-value, and one row per trial.
+Wilson 95% intervals, the paired counts and an exact McNemar p-value, the grasps that were held through the
+lift and shake and those that also survived the transport (the label's last phase), the optimised grasps'
+mean predicted probability against their observed rate, a per-object table, and one row per trial.
 """
 
 from __future__ import annotations
@@ -123,7 +125,33 @@ def summarize(rows: list[dict[str, Any]], skipped: int) -> dict[str, Any]:
         "only_optimized": only_opt,
         "only_heuristic": only_heu,
         "mcnemar_p": mcnemar_p(only_opt, only_heu),
+        "transport": {m: _transport_row(rows, m) for m in ("optimized", "heuristic")},
+        "optimized_mean_predicted": _mean([r["predicted"] for r in rows if r["method"] == "optimized"]),
+        "per_object": _per_object(rows),
     }
+
+
+def _mean(values: list[float]) -> float:
+    return float(np.mean(values)) if values else float("nan")
+
+
+def _transport_row(rows: list[dict[str, Any]], method: str) -> dict[str, int]:
+    """Trials of ``method`` held through the lift and shake, and of those the ones that survived the transport."""
+    mine = [r for r in rows if r["method"] == method]
+    held = sum(r["success"] or r["failure_phase"] == "transport" for r in mine)
+    return {"held_before_transport": held, "survived_transport": sum(r["success"] for r in mine)}
+
+
+def _per_object(rows: list[dict[str, Any]]) -> dict[str, dict[str, int]]:
+    """Per object: trials and successes of each method."""
+    out: dict[str, dict[str, int]] = {}
+    for r in rows:
+        if "object" not in r:
+            continue
+        entry = out.setdefault(r["object"], {"trials": 0, "optimized": 0, "heuristic": 0})
+        entry["trials"] += r["method"] == "optimized"
+        entry[r["method"]] += bool(r["success"])
+    return out
 
 
 def physics_check(

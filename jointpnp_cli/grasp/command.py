@@ -189,8 +189,15 @@ def summary_table(result: dict[str, Any]) -> Table:
             f"{split} AUC / accuracy / Brier",
             " / ".join("-" if m[split][k] is None else f"{m[split][k]:.3f}" for k in ("auc", "accuracy", "brier")),
         )
+        table.add_row(
+            f"{split} expected calibration error", "-" if m[split].get("ece") is None else f"{m[split]['ece']:.3f}"
+        )
     for method in ("optimized", "heuristic"):
-        table.add_row(f"physics: {method}", f"{c[method + '_successes']}/{c['n_trials_per_method']}")
+        t = c["transport"][method]
+        held = f"{t['held_before_transport']} / {t['survived_transport']} of {c['n_trials_per_method']}"
+        table.add_row(f"physics: {method} (held before / after transport)", held)
+    table.add_row("physics: optimised predicted / observed", f"{c['optimized_mean_predicted']:.3f} / "
+                  f"{c['optimized_success_rate']:.3f}")  # fmt: skip
     table.add_row("grasps (train / all)", f"{result['data']['n_train_grasps']} / {result['n_grasps']}")
     return table
 

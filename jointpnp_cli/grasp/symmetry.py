@@ -17,17 +17,9 @@ import math
 import torch
 from torch import Tensor
 
-from jointpnp_cli.geometry import euler_to_matrix_t
+from jointpnp_cli.geometry import euler_to_matrix_t, matrix_to_euler_t
 
 N_SYMMETRIES = 8
-
-
-def matrix_to_euler_t(rot: Tensor) -> Tensor:
-    """Fixed-axis XYZ angles (…, 3) of rotation matrices (…, 3, 3), R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    roll = torch.atan2(rot[..., 2, 1], rot[..., 2, 2])
-    pitch = torch.asin((-rot[..., 2, 0]).clamp(-1.0, 1.0))
-    yaw = torch.atan2(rot[..., 1, 0], rot[..., 0, 0])
-    return torch.stack([roll, pitch, yaw], dim=-1)
 
 
 def symmetry_matrix(k: int, dtype: torch.dtype = torch.float32) -> Tensor:

@@ -127,8 +127,33 @@ def iterate_batches(
 # ----------------------------------------------------------------------------- metrics
 
 
-def binary_metrics(probs: np.ndarray, labels: np.ndarray) -> dict[str, float]:
-    """AUC (rank, ties averaged), accuracy at 0.5, Brier score, log loss, counts; NaN AUC for one class."""
+CALIBRATION_BINS = 10  # equal-width bins of the predicted probability for the ECE and the reliability table
+
+
+def reliability(probs: np.ndarray, labels: np.ndarray, bins: int = CALIBRATION_BINS) -> list[dict[str, float]]:
+    """One row per non-empty equal-width bin of the predicted probability: its range, the mean prediction, the
+    observed success rate and the count (a reliability diagram's points)."""
+    p, y = np.asarray(probs, float), np.asarray(labels, float)
+    which = np.minimum((p * bins).astype(int), bins - 1)
+    rows = []
+    for b in range(bins):
+        mask = which == b
+        if mask.any():
+            rows.append({"low": b / bins, "high": (b + 1) / bins, "predicted": float(p[mask].mean()),
+                         "observed": float(y[mask].mean()), "n": int(mask.sum())})  # fmt: skip
+    return rows
+
+
+def expected_calibration_error(probs: np.ndarray, labels: np.ndarray, bins: int = CALIBRATION_BINS) -> float:
+    """ECE: the count-weighted mean |observed − predicted| over the reliability bins (NaN without data)."""
+    rows = reliability(probs, labels, bins)
+    n = sum(r["n"] for r in rows)
+    return sum(r["n"] * abs(r["observed"] - r["predicted"]) for r in rows) / n if n else float("nan")
+
+
+def binary_metrics(probs: np.ndarray, labels: np.ndarray) -> dict[str, Any]:
+    """AUC (rank, ties averaged), accuracy at 0.5, Brier score, log loss, expected calibration error and the
+    reliability table, counts; NaN AUC for one class."""
     p, y = np.clip(np.asarray(probs, float), 1e-7, 1 - 1e-7), np.asarray(labels, float)
     n_pos, n_neg = int(y.sum()), int(len(y) - y.sum())
     auc = float("nan")
@@ -140,6 +165,8 @@ def binary_metrics(probs: np.ndarray, labels: np.ndarray) -> dict[str, float]:
         "accuracy": float(np.mean((p >= 0.5) == (y > 0.5))) if len(y) else float("nan"),
         "brier": float(np.mean((p - y) ** 2)) if len(y) else float("nan"),
         "log_loss": float(-np.mean(y * np.log(p) + (1 - y) * np.log(1 - p))) if len(y) else float("nan"),
+        "ece": expected_calibration_error(p, y),
+        "reliability": reliability(p, y),
         "n": len(y),
         "positive_rate": float(y.mean()) if len(y) else float("nan"),
     }
@@ -159,7 +186,7 @@ def predict(model: GraspModel, data: ViewData, views_per_batch: int = 64) -> np.
     return probs.numpy()
 
 
-def evaluate(model: GraspModel, data: ViewData) -> dict[str, float]:
+def evaluate(model: GraspModel, data: ViewData) -> dict[str, Any]:
     """Classifier metrics on ``data`` plus the prior's NLL per successful grasp."""
     metrics = binary_metrics(predict(model, data), data.labels.numpy())
     metrics["prior_nll"] = prior_nll(model, data)

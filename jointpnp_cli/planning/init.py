@@ -25,10 +25,10 @@ import torch
 from torch import Tensor
 
 from jointpnp_cli.config.schema.planning import PlanningConfig
-from jointpnp_cli.geometry import euler_to_matrix_t, transform_points_t
+from jointpnp_cli.geometry import euler_to_matrix_t, invert_transform, transform_points_t
 from jointpnp_cli.planning.costs import task_cost
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
-from jointpnp_cli.planning.problem import PlanScene, grasp_vector, invert
+from jointpnp_cli.planning.problem import PlanScene, grasp_vector
 from jointpnp_cli.robot.hand_geometry import HandGeometry, hand_points
 from jointpnp_cli.robot.iiwa7_reflex import ARM_JOINT_Z
 from jointpnp_cli.robot.kinematics import ArmKinematics
@@ -132,7 +132,7 @@ def rank_grasps(
 ) -> GraspSamples:
     """:class:`GraspSamples` of arm configurations ``q (G, 7)`` and ``preshape (G,)``, lowest grasp cost first."""
     with torch.no_grad():
-        palm_obj = invert(scene.object_pose) @ kin.fk(q) if len(q) else q.new_zeros(0, 4, 4)
+        palm_obj = invert_transform(scene.object_pose) @ kin.fk(q) if len(q) else q.new_zeros(0, 4, 4)
         vec = grasp_vector(palm_obj, preshape) if len(q) else q.new_zeros(0, 7)
         cost = scorer.cost(vec) if len(q) else q.new_zeros(0)
     order = torch.argsort(cost)

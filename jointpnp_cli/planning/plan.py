@@ -18,6 +18,7 @@ import torch
 
 from jointpnp_cli.config.device import torch_device
 from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.geometry import invert_transform
 from jointpnp_cli.grasp.model import GraspModel, checkpoint_path, load_checkpoint
 from jointpnp_cli.mapping.scene_model import Surroundings
 from jointpnp_cli.perception.sense import Observation
@@ -25,18 +26,13 @@ from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.methods.base import MethodResult, PlanContext, verdict
 from jointpnp_cli.planning.methods.registry import get_method
 from jointpnp_cli.planning.plan_scene import build_plan_scene
-from jointpnp_cli.planning.problem import grasp_vector, invert
+from jointpnp_cli.planning.problem import grasp_vector
 from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.robot.hand_geometry import make_hand_geometry
-from jointpnp_cli.robot.kinematics import ArmKinematics
+from jointpnp_cli.robot.kinematics import arm_kinematics
 from jointpnp_cli.scene.spec import SceneSpec
 
 # ----------------------------------------------------------------------------- building the problem's scene
-
-
-@lru_cache(maxsize=4)
-def _kinematics(device: str) -> ArmKinematics:
-    return ArmKinematics(device=device)
 
 
 @lru_cache(maxsize=4)
@@ -74,7 +70,7 @@ def plan_observed(
     pl = cfg.planning
     hand = make_hand_geometry(pl.palm_spacing, pl.shell_spacing, pl.finger_spacing, device=device, dtype=torch.float64)
     gen = torch.Generator().manual_seed(seed + pl.seed_offset)
-    ctx = PlanContext(pscene, scorer, _kinematics(str(device)), hand, cfg, device, gen)
+    ctx = PlanContext(pscene, scorer, arm_kinematics(str(device)), hand, cfg, device, gen)
     result = run(ctx)
     times |= {"init": result.init_time_s, "solve": result.solve_time_s}
     times["plan"] = sum(times[k] for k in ("sdf", "grasp_model", "init", "solve"))
@@ -103,9 +99,9 @@ def to_plan(
     x = torch.as_tensor(res.x[None], dtype=torch.float64, device=ctx.device)
     with torch.no_grad():
         palms = ctx.kin.fk(torch.cat([x[:, 7:14], x[:, :7]]))
-        palm_obj = invert(ctx.scene.object_pose) @ palms[:1]
+        palm_obj = invert_transform(ctx.scene.object_pose) @ palms[:1]
         g = grasp_vector(palm_obj, x[:, 14])
-        obj = palms[1:] @ invert(palm_obj)
+        obj = palms[1:] @ invert_transform(palm_obj)
         log_f = float(ctx.scorer.log_success(g)[0])
     from jointpnp_cli.planning.costs import task_cost
 

@@ -35,7 +35,7 @@ import torch
 from torch import Tensor
 
 from jointpnp_cli.config.schema.planning import PlanningConfig
-from jointpnp_cli.geometry import transform_points_t
+from jointpnp_cli.geometry import invert_transform, matrix_to_euler_t, transform_points_t
 from jointpnp_cli.mapping.scene_sdf import TablePlane
 from jointpnp_cli.planning.costs import PlacementTask, task_cost
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
@@ -110,34 +110,14 @@ class PlanScene:
 # ----------------------------------------------------------------------------- frames and the grasp vector
 
 
-def invert(T: Tensor) -> Tensor:
-    """Inverse ``(..., 4, 4)`` of rigid transforms."""
-    rot_t = T[..., :3, :3].transpose(-1, -2)
-    out = torch.zeros_like(T)
-    out[..., :3, :3] = rot_t
-    out[..., :3, 3] = -(rot_t @ T[..., :3, 3:4])[..., 0]
-    out[..., 3, 3] = 1.0
-    return out
-
-
-def matrix_to_rpy(rot: Tensor) -> Tensor:
-    """Fixed-axis XYZ angles ``(..., 3)`` of rotations ``(..., 3, 3)`` (R = Rz(yaw)·Ry(pitch)·Rx(roll)), the
-    branch pitch ∈ [−π/2, π/2] of the grasp data (scipy ``as_euler("xyz")``); differentiable except exactly at
-    pitch = ±π/2 (a top grasp straight down), where roll and yaw are not separately defined."""
-    roll = torch.atan2(rot[..., 2, 1], rot[..., 2, 2])
-    pitch = torch.atan2(-rot[..., 2, 0], torch.hypot(rot[..., 0, 0], rot[..., 1, 0]))
-    yaw = torch.atan2(rot[..., 1, 0], rot[..., 0, 0])
-    return torch.stack([roll, pitch, yaw], dim=-1)
-
-
 def grasp_vector(palm_in_object: Tensor, preshape: Tensor) -> Tensor:
     """The model's 7-D grasps ``(B, 7)`` [x, y, z, roll, pitch, yaw, preshape] from ``(B, 4, 4)`` and ``(B,)``."""
-    return torch.cat([palm_in_object[:, :3, 3], matrix_to_rpy(palm_in_object[:, :3, :3]), preshape[:, None]], -1)
+    return torch.cat([palm_in_object[:, :3, 3], matrix_to_euler_t(palm_in_object[:, :3, :3]), preshape[:, None]], -1)
 
 
 def object_at_place(palm_place: Tensor, palm_grasp: Tensor, object_pose: Tensor) -> Tensor:
     """The coupling: object pose ``(B, 4, 4)`` = FK(q_place)·(T_obj⁻¹·FK(q_grasp))⁻¹ (rigid grasp)."""
-    return palm_place @ invert(palm_grasp) @ object_pose
+    return palm_place @ invert_transform(palm_grasp) @ object_pose
 
 
 @dataclass(frozen=True)
@@ -218,7 +198,7 @@ class PickPlaceProblem:
         palms = self.kin.fk(q_grasp[:n_grasp] if q_place is None else torch.cat([q_grasp[:n_grasp], q_place]))
         palm_grasp = palms[:n_grasp].expand(len(x), 4, 4)
         palm_place = None if q_place is None else palms[n_grasp:]
-        palm_in_obj = invert(self.scene.object_pose) @ palm_grasp
+        palm_in_obj = invert_transform(self.scene.object_pose) @ palm_grasp
         obj = None if palm_place is None else object_at_place(palm_place, palm_grasp, self.scene.object_pose)
         spheres = self.hand.sphere_centres.to(x).expand(len(x), -1, 3)
         pts = torch.cat([hand_points(preshape, self.hand), spheres], dim=1)

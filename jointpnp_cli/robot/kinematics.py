@@ -12,6 +12,7 @@ whatever the working dtype (far below the 1e-5 m agreement with PyBullet that th
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from dataclasses import dataclass
@@ -284,3 +285,9 @@ def _without_contact(urdf: str) -> str:
     """The URDF without PyBullet's ``<contact>`` extension (kinematics does not need it, and the parser of
     pytorch-kinematics prints a warning per element)."""
     return re.sub(r"<contact>.*?</contact>", "", urdf, flags=re.DOTALL)
+
+
+@functools.lru_cache(maxsize=4)
+def arm_kinematics(device: str = "cpu") -> ArmKinematics:
+    """The process's one float64 :class:`ArmKinematics` per device (building one parses the URDF)."""
+    return ArmKinematics(device=device)

@@ -211,3 +211,17 @@ def test_a_unit_is_the_same_with_two_workers(tmp_path: Path) -> None:
             for key in ("voxels", "dims", "grasps", "labels", "lifted"):
                 np.testing.assert_array_equal(a[key], b[key])
     assert unit_rng(0, names[0], 0).random() == unit_rng(0, names[0], 0).random()
+
+
+@pytest.mark.sim
+def test_the_transport_label_fails_a_grasp_that_turns_in_the_hand(sugar_bench: GraspBench) -> None:
+    """A fingertip grasp high on the tall box, the palm 14° off vertical (the quickstart's old joint plan, in the
+    object frame): held through the lift and shake, but turned 12° in the hand by the transport, past the 10°
+    limit; with no limit the same trial is a success, and a straight-down grasp keeps the box still."""
+    tilted = GraspConfig.from_vector(np.array([-0.0035, -0.0019, 0.1542, -0.370, 1.329, 0.241, 0.821]))
+    data = sugar_bench.cfg.grasp.data
+    out = run_trial(sugar_bench, tilted, data)
+    assert not out.success and out.failure_phase == "transport" and out.lifted_m > 0.1
+    assert run_trial(sugar_bench, tilted, replace(data, transport_tilt_deg=180.0)).success
+    narrow = int(np.argmin(sugar_bench.observation.object_frame.dims[:2]))
+    assert run_trial(sugar_bench, top_grasp_of(sugar_bench, 0.03, narrow), data).success

@@ -14,20 +14,28 @@ from typer.testing import CliRunner
 
 from jointpnp_cli.cli.main import app
 from jointpnp_cli.config import GraspModelConfig, GraspTrainConfig
-from jointpnp_cli.geometry import euler_to_matrix_t
+from jointpnp_cli.geometry import euler_to_matrix_t, matrix_to_euler_t
 from jointpnp_cli.grasp.check import mcnemar_p, summarize, wilson
 from jointpnp_cli.grasp.command import resolve_config
 from jointpnp_cli.grasp.inference import around, grasp_bounds, infer_grasps
 from jointpnp_cli.grasp.model import load_checkpoint
 from jointpnp_cli.grasp.symmetry import (
     N_SYMMETRIES,
-    matrix_to_euler_t,
     symmetry_matrix,
     transform_dims,
     transform_grasps,
     transform_voxels,
 )
-from jointpnp_cli.grasp.train import ViewData, binary_metrics, class_weights, evaluate, fit_model, iterate_batches
+from jointpnp_cli.grasp.train import (
+    ViewData,
+    binary_metrics,
+    class_weights,
+    evaluate,
+    expected_calibration_error,
+    fit_model,
+    iterate_batches,
+    reliability,
+)
 
 SMALL = GraspModelConfig(
     channels=[4, 8, 8], feature_dim=16, object_hidden=32, grasp_hidden=32, head_hidden=32, prior_hidden=32
@@ -143,16 +151,34 @@ def test_wilson_and_mcnemar() -> None:
     lo, hi = wilson(8, 10)
     assert 0.44 < lo < 0.5 and 0.94 < hi < 0.97
     assert mcnemar_p(0, 0) == 1.0 and mcnemar_p(6, 0) == pytest.approx(2 / 64)
+    views = [(True, "", False, "transport"), (True, "", True, ""), (False, "lift", False, "transport")]
     rows = [
-        {"method": m, "success": s}
-        for a, b in [(True, False), (True, True), (False, False)]
-        for m, s in (("optimized", a), ("heuristic", b))
+        {"object": f"o{k % 2}", "method": m, "success": s, "failure_phase": f, "predicted": 0.9}
+        for k, (a, fa, b, fb) in enumerate(views)
+        for m, s, f in (("optimized", a, fa), ("heuristic", b, fb))
     ]
     out = summarize(rows, skipped=1)
     assert out["optimized_success_rate"] == pytest.approx(2 / 3) and out["heuristic_success_rate"] == pytest.approx(
         1 / 3
     )
     assert out["only_optimized"] == 1 and out["only_heuristic"] == 0 and out["skipped_views"] == 1
+    # held through lift and shake, then lost or turned in the transport
+    assert out["transport"]["optimized"] == {"held_before_transport": 2, "survived_transport": 2}
+    assert out["transport"]["heuristic"] == {"held_before_transport": 3, "survived_transport": 1}
+    assert out["per_object"] == {"o0": {"trials": 2, "optimized": 1, "heuristic": 0},
+                                 "o1": {"trials": 1, "optimized": 1, "heuristic": 1}}  # fmt: skip
+    assert out["optimized_mean_predicted"] == pytest.approx(0.9)
+
+
+def test_calibration_error_and_reliability_table() -> None:
+    probs = np.array([0.05, 0.15, 0.15, 0.95, 0.95, 0.95, 0.95])
+    labels = np.array([0, 0, 1, 1, 1, 1, 0])
+    table = reliability(probs, labels)
+    assert [(r["low"], r["n"]) for r in table] == [(0.0, 1), (0.1, 2), (0.9, 4)]
+    assert table[1]["observed"] == pytest.approx(0.5) and table[2]["predicted"] == pytest.approx(0.95)
+    # |0 − 0.05|·1 + |0.5 − 0.15|·2 + |0.75 − 0.95|·4, over 7
+    assert expected_calibration_error(probs, labels) == pytest.approx((0.05 + 0.7 + 0.8) / 7)
+    assert expected_calibration_error(labels.astype(float), labels) == 0.0  # certain and right
 
 
 # ----------------------------------------------------------------------------- the command

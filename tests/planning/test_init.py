@@ -10,6 +10,7 @@ import pytest
 import torch
 from planning_synthetic import DIMS, F64, make_hand, make_scene, make_scorer, planning_config, side_grasp_q
 
+from jointpnp_cli.geometry import invert_transform as invert
 from jointpnp_cli.planning.costs import task_cost
 from jointpnp_cli.planning.init import (
     LAYER_HEIGHT,
@@ -23,7 +24,7 @@ from jointpnp_cli.planning.init import (
     sample_grasps,
     wrist_reachable,
 )
-from jointpnp_cli.planning.problem import invert, transform_points_t
+from jointpnp_cli.planning.problem import transform_points_t
 from jointpnp_cli.robot.hand_geometry import hand_points
 from jointpnp_cli.robot.kinematics import ArmKinematics
 

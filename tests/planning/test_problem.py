@@ -22,7 +22,7 @@ from planning_synthetic import (
 )
 from scipy.spatial.transform import Rotation
 
-from jointpnp_cli.geometry import euler_to_matrix_t
+from jointpnp_cli.geometry import euler_to_matrix_t, invert_transform, matrix_to_euler_t
 from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.planning.problem import (
     N_X,
@@ -30,8 +30,6 @@ from jointpnp_cli.planning.problem import (
     Stage,
     TablesField,
     grasp_vector,
-    invert,
-    matrix_to_rpy,
     object_at_place,
 )
 from jointpnp_cli.robot.kinematics import ArmKinematics
@@ -133,10 +131,10 @@ def test_coupling_carries_the_object_rigidly_with_the_palm(kin: ArmKinematics, x
     prob = problem(kin)
     st = prob.state(x0.clone())
     assert st.object_place is not None and st.palm_place is not None
-    palm_in_obj = invert(object_pose()) @ kin.fk(x0[:, 7:14])
+    palm_in_obj = invert_transform(object_pose()) @ kin.fk(x0[:, 7:14])
     assert torch.allclose(st.palm_in_object, palm_in_obj, atol=1e-12)
-    assert torch.allclose(invert(st.object_place) @ st.palm_place, palm_in_obj, atol=1e-12)
-    assert torch.allclose(st.object_place, kin.fk(x0[:, :7]) @ invert(palm_in_obj), atol=1e-12)
+    assert torch.allclose(invert_transform(st.object_place) @ st.palm_place, palm_in_obj, atol=1e-12)
+    assert torch.allclose(st.object_place, kin.fk(x0[:, :7]) @ invert_transform(palm_in_obj), atol=1e-12)
     same = object_at_place(kin.fk(x0[:, 7:14]), kin.fk(x0[:, 7:14]), object_pose())
     assert torch.allclose(same, object_pose().expand(2, 4, 4), atol=1e-12)
 
@@ -160,13 +158,13 @@ def test_region_height_and_upright_measure_the_placed_box(kin: ArmKinematics) ->
 # ----------------------------------------------------------------------------- grasp vector and prior
 
 
-def test_matrix_to_rpy_is_the_grasp_data_convention() -> None:
+def test_matrix_to_euler_is_the_grasp_data_convention() -> None:
     """The inverse of euler_to_matrix_t on the pitch ∈ [−π/2, π/2] branch, = GraspConfig.vector (scipy), also for
     top grasps near pitch π/2 (palm x pointing down)."""
     rng = np.random.default_rng(0)
     rpy = np.column_stack([rng.uniform(-3, 3, 50), rng.uniform(-1.5, 1.5, 50), rng.uniform(-3, 3, 50)])
     rpy[:5, 1] = math.pi / 2 - np.array([1e-3, 1e-2, 0.05, 0.1, 0.2])
-    out = matrix_to_rpy(euler_to_matrix_t(torch.tensor(rpy)))
+    out = matrix_to_euler_t(euler_to_matrix_t(torch.tensor(rpy)))
     assert torch.allclose(out, torch.tensor(rpy), atol=1e-6)
     for row in rpy[:8]:
         quat = Rotation.from_euler("xyz", row).as_quat()
@@ -180,7 +178,7 @@ def test_matrix_to_rpy_is_the_grasp_data_convention() -> None:
 
 def _prior_along(rotations: torch.Tensor, faded: bool = False) -> torch.Tensor:
     scorer = make_scorer()
-    g = torch.cat([torch.tensor([[0.0, 0.0, 0.12]], dtype=F64).expand(len(rotations), 3), matrix_to_rpy(rotations),
+    g = torch.cat([torch.tensor([[0.0, 0.0, 0.12]], dtype=F64).expand(len(rotations), 3), matrix_to_euler_t(rotations),
                    torch.full((len(rotations), 1), 0.7, dtype=F64)], dim=1)  # fmt: skip
     return scorer.faded_log_prior(g) if faded else scorer.log_prior(g)
 
@@ -210,12 +208,12 @@ def test_prior_is_continuous_across_the_roll_seam_and_the_gimbal() -> None:
     the chart-independent prior does not."""
     steps = torch.linspace(-0.2, 0.2, 401, dtype=F64)
     seam = euler_to_matrix_t(torch.stack([math.pi + steps, 0.5 + 0 * steps, -0.8 + 0 * steps], -1))
-    assert float(matrix_to_rpy(seam)[:, 0].diff().abs().max()) > 6.0  # the chart does jump …
+    assert float(matrix_to_euler_t(seam)[:, 0].diff().abs().max()) > 6.0  # the chart does jump …
     assert float(_prior_along(seam).diff().abs().max()) < 0.05  # … the prior does not
     through = torch.stack([torch.zeros_like(steps), math.pi / 2 + steps, torch.zeros_like(steps)], -1)
     gimbal = euler_to_matrix_t(torch.tensor([0.0, 0.0, 0.7], dtype=F64)) @ euler_to_matrix_t(through)
     gimbal = gimbal @ euler_to_matrix_t(torch.tensor([0.4, 0.0, 0.0], dtype=F64))
-    assert float(matrix_to_rpy(gimbal)[:, 0].diff().abs().max()) > 3.0
+    assert float(matrix_to_euler_t(gimbal)[:, 0].diff().abs().max()) > 3.0
     assert float(_prior_along(gimbal, faded=True).diff().abs().max()) < 0.05
 
 
