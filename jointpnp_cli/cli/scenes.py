@@ -15,9 +15,9 @@ from jointpnp_cli.cli.validate import Validation
 from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.config.ranges import SEED_MAX
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.errors import InputError, Problem
+from jointpnp_cli.errors import Problem
 from jointpnp_cli.scene.generate import SUITES, generate_suite, quickstart_scene, write_suite
-from jointpnp_cli.scene.spec import save_scene
+from jointpnp_cli.scene.spec import SceneSpec, save_scene
 from jointpnp_cli.sim.check import check_scene_physics
 
 
@@ -50,36 +50,38 @@ def generate_scenes(
     return paths
 
 
-def scene_files(paths: list[Path]) -> list[Path]:
-    """Expand folders into the scene YAML files below them (sorted)."""
-    files: list[Path] = []
+def scene_files(paths: list[Path]) -> tuple[list[Path], list[Problem]]:
+    """The scene YAML files of ``paths`` (folders expanded, sorted), and a problem per path that does not exist."""
     expected = "an existing scene file or folder"
     missing = [Problem(str(p), "path", expected, "not found") for p in paths if not p.exists()]
-    if missing:
-        raise InputError(missing)
-    for path in paths:
+    files: list[Path] = []
+    for path in (p for p in paths if p.exists()):
         files.extend(sorted(path.rglob("*.yaml")) if path.is_dir() else [path])
-    return files
+    return files, missing
 
 
 def check_scenes(paths: list[Path], physics: bool, overrides: list[str], console: Console) -> None:
     """`pnp scenes check`: every problem of every file (and of the config); raises :class:`InputError` if any.
-    The physics check builds the files that validated, and only with a valid config."""
+    The physics check (building each scene) is the work: it runs once every file and the config validated."""
     check = Validation()
     cfg = check.config(overrides)
-    files = check.attempt(scene_files, paths) or []
+    files, missing = scene_files(paths)
+    check.add(missing)
+    scenes = {path: check.scene(path) for path in files}
+    build = physics and cfg is not None and not check.found
     table = Table("scene", "objects", "result", title=f"{len(files)} scene files")
-    for path in files:
-        scene = check.scene(path)
-        if scene is None:
-            table.add_row(str(path), "-", "[red]invalid[/]")
-            continue
-        found = check_scene_physics(scene, cfg) if physics and cfg is not None else []
+    for path, scene in scenes.items():
+        found = check_scene_physics(scene, cfg) if build and scene is not None and cfg is not None else []
         check.add(Problem(str(path), "physics", "a scene that rests without overlap", f) for f in found)
-        result = "[red]unstable[/]" if found else ("[green]ok[/]" if cfg is not None else "valid (not built)")
-        table.add_row(str(path), str(len(scene.objects)), result)
+        table.add_row(str(path), *_row(scene, found, build))
     console.print(table)
     check.done()
+
+
+def _row(scene: SceneSpec | None, unstable: list[str], built: bool) -> tuple[str, str]:
+    if scene is None:
+        return "-", "[red]invalid[/]"
+    return str(len(scene.objects)), "[red]unstable[/]" if unstable else ("[green]ok[/]" if built else "valid")
 
 
 @scenes_app.command("generate")
