@@ -54,6 +54,7 @@ PHASES = (
     "touchdown",
     "relax",
     "unload",
+    "ease",
     "open",
     "retract",
     "to_home",
@@ -341,8 +342,9 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
     hand.relax()
     run.still("relax", ex.relax_s)
     run.unload(motion.descend)
-    hand.open()
     run.grip = None
+    run.still("ease", hand.ease_open())
+    hand.open()
     run.still("open", max(ex.open_s, hand.opening_time()))
     retract = motion.retract
     retracted = run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))

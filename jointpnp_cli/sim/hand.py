@@ -52,6 +52,8 @@ class HandSettings:
     open_force: float = 2.0  # N·m
     open_velocity: float = 1.0  # rad/s
     relax_force: float = 0.1  # N·m per proximal while relaxing before opening
+    release_angle: float = 0.5  # rad: the first part of the opening, slowly, while the fingers leave the object
+    release_velocity: float = 0.3  # rad/s over ``release_angle`` (1 rad/s set a 3° tilted box rocking at 0.08 m/s)
     distal_friction: float = 0.003  # N·m, the switched-off distal motor
     distal_spring: float = 0.05  # N·m/rad, torsion spring pulling the distal back to 0
     mount_force: float = 300.0  # N, the floating hand's fixed constraint
@@ -166,6 +168,19 @@ class HandController:
         s = self.settings
         self._proximals(s.open_target, s.open_force, s.open_velocity)
         self.command = "open"
+
+    def ease_open(self) -> float:
+        """Start a release: open every proximal by ``release_angle`` at ``release_velocity`` (the fingers let go of
+        an object resting on its support without setting it rocking); returns the seconds it takes."""
+        s = self.settings
+        for j, state in zip(self.proximal_joints, self._joint_states(self.body, self.proximal_joints), strict=True):
+            target = max(s.open_target, state[0] - s.release_angle)
+            self.client.setJointMotorControl2(
+                self.body, j, pybullet.POSITION_CONTROL, targetPosition=target, force=s.open_force,
+                maxVelocity=s.release_velocity,
+            )  # fmt: skip
+        self.command = "open"
+        return s.release_angle / s.release_velocity
 
     def opening_time(self) -> float:
         """Seconds the proximals need from where they are to ``open_target`` at ``open_velocity`` (+ 0.2 s)."""
