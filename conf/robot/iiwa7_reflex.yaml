@@ -3,4 +3,4 @@ defaults:
   - base_robot
   - _self_
 
-home: [0.0, 0.35, 0.0, -1.4, 0.0, 1.1, 0.0]
+# home: the schema's default (jointpnp_cli/config/schema/sim.py RobotConfig.home)

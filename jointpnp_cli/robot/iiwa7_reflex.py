@@ -42,7 +42,6 @@ ARM_LOWER: tuple[float, ...] = tuple(-math.radians(d) for d in (170, 120, 170, 1
 ARM_UPPER: tuple[float, ...] = tuple(-v for v in ARM_LOWER)
 ARM_VELOCITY_LIMITS: tuple[float, ...] = tuple(math.radians(d) for d in (98, 98, 100, 130, 140, 180, 180))
 ARM_TORQUE_LIMITS: tuple[float, ...] = (176.0, 176.0, 110.0, 110.0, 110.0, 40.0, 40.0)  # N·m
-HOME_Q: tuple[float, ...] = (0.0, 0.35, 0.0, -1.4, 0.0, 1.1, 0.0)  # palm about 17° off straight down
 
 ARM_JOINT_Z: tuple[float, ...] = (0.15, 0.34, 0.55, 0.74, 0.95, 1.14, 1.221)  # world z at q = 0
 FLANGE_Z = 1.266

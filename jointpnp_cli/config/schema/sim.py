@@ -86,5 +86,6 @@ class SDFConfig:
 
 @dataclass
 class RobotConfig:
+    # the arm's home (rad): the one home pose; palm about 17° off straight down (robot YAMLs may override it)
     home: list[float] = field(default_factory=lambda: [0.0, 0.35, 0.0, -1.4, 0.0, 1.1, 0.0])
     stow_offset: list[float] = field(default_factory=lambda: [0.0, 0.0, -5.0])  # moved here while sensing
