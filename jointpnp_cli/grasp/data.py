@@ -9,7 +9,8 @@ same whatever the number of workers or the order of the run. Each unit writes on
       dims    float32 (3,)          object box (dx, dy, dz), m
       grasps  float32 (G, 7)        GraspConfig.vector(): palm x, y, z, roll, pitch, yaw in the object frame,
                                     preshape
-      labels  uint8   (G,)          1 = success (raised ≥ success_lift, held by ≥ 2 finger links, turned < 10° in the hand)
+      labels  uint8   (G,)          1 = success (raised ≥ success_lift, held by ≥ 2 finger links,
+                                    turned < 10° in the hand)
       top     uint8   (G,)          1 = top-face grasp
       lifted  float32 (G,)          rise of the object's centre when the trial ended, m
       contacts uint8  (G,)          finger links on the object when the trial ended

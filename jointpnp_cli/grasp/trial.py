@@ -32,13 +32,13 @@ from scipy.spatial.transform import Rotation
 from jointpnp_cli.config import GraspDataConfig
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose, quat_to_matrix
-from jointpnp_cli.sim.hand import FloatingHand, min_jerk
 from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.grasp.splits import GraspObject
 from jointpnp_cli.perception.cloud import SensingError
 from jointpnp_cli.perception.sense import Observation, sense
 from jointpnp_cli.scene.generate import PICK_TABLE
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TargetSpec, TaskSpec
+from jointpnp_cli.sim.hand import FloatingHand, min_jerk
 from jointpnp_cli.sim.world import World
 
 OBJECT = "object"  # the object's name in the bench scene
