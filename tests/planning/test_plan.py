@@ -27,6 +27,7 @@ from jointpnp_cli.geometry import Pose
 from jointpnp_cli.grasp.model import save_checkpoint
 from jointpnp_cli.grasp.sampler import sample_grasps
 from jointpnp_cli.grasp.train import ViewData, fit_model
+from jointpnp_cli.planning.methods.registry import METHOD_NAMES
 from jointpnp_cli.robot import iiwa7_reflex as robot
 from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.sim.world import World
@@ -107,7 +108,7 @@ def test_no_feasible_plan_exits_1_with_the_reason(tmp_path: Path, checkpoint: Pa
 
 @pytest.mark.sim
 @pytest.mark.slow
-@pytest.mark.parametrize("method", ["joint", "sequential", "sampling"])
+@pytest.mark.parametrize("method", METHOD_NAMES)
 def test_quickstart_plan_is_feasible_in_pybullet(method: str, tmp_path: Path, checkpoint: Path) -> None:
     code, out = _plan([str(QUICKSTART), "--method", method, "--no-execute", "--out", str(tmp_path)], checkpoint)
     assert code == 0, out

@@ -12,6 +12,7 @@ from typer.testing import CliRunner
 
 from jointpnp_cli.cli.main import app
 from jointpnp_cli.config.compose import compose
+from jointpnp_cli.planning.methods.registry import METHOD_NAMES
 from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.trial.record import COLUMNS
 from jointpnp_cli.trial.run import trial
@@ -25,7 +26,7 @@ pytestmark = pytest.mark.sim
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("method", ["joint", "sequential", "sampling"])
+@pytest.mark.parametrize("method", METHOD_NAMES)
 def test_quickstart_is_grasped_and_placed_with_every_method(method: str, tmp_path: Path) -> None:
     result = runner.invoke(app, ["plan", str(QUICKSTART), "--method", method, "--out", str(tmp_path), *SMALL])
     assert result.exit_code == 0, result.output
