@@ -197,6 +197,13 @@ class PairedRow:
     outcome: str  # place_success | grasp_success
     test: PairedTest
 
+    def row(self) -> dict[str, Any]:
+        """The ``paired.csv`` row."""
+        t = self.test
+        return {"suite": self.suite, "method": self.method, "baseline": self.baseline, "outcome": self.outcome,
+                "n_pairs": t.n_pairs, "method_only": t.a_only, "baseline_only": t.b_only, "both": t.both,
+                "p_value": t.p_value}  # fmt: skip
+
 
 def paired_rows(records: tuple[TrialRecord, ...] | list[TrialRecord], reference: str = REFERENCE) -> list[PairedRow]:
     """Exact McNemar tests of ``reference`` against each other method, on the (scene, repeat) pairs both ran."""

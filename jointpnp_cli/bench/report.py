@@ -2,7 +2,8 @@
 
 Writes ``summary.csv`` (DESIGN §7 columns, then counts of timeout/error rows, total-time statistics and the
 per-step columns), ``paired.csv`` (exact McNemar tests), ``summary.md`` (every table, with the paper's numbers
-beside ours) and the figures in ``plots/``. Every row counts: a ``timeout`` or ``error`` trial is a failed trial of
+beside ours) the figures in ``plots/`` and ``report.html`` (:mod:`jointpnp_cli.bench.html`).
+Every row counts: a ``timeout`` or ``error`` trial is a failed trial of
 its method (the report lists how many there were). Times ignore trials whose stage did not run (NaN).
 
 A sequence task (several objects placed in order, :mod:`jointpnp_cli.trial.record`) is one trial: the success rates and
@@ -17,7 +18,8 @@ import math
 from pathlib import Path
 from typing import Any
 
-from jointpnp_cli.bench.aggregate import PairedRow, failure_counts, paired_rows, step_failure_counts, summarize
+from jointpnp_cli.bench.aggregate import failure_counts, paired_rows, step_failure_counts, summarize
+from jointpnp_cli.bench.html import write_report_html
 from jointpnp_cli.bench.manifest import TRIALS, read_manifest
 from jointpnp_cli.bench.trials_csv import read_trials
 
@@ -74,21 +76,6 @@ def write_csv(path: Path, columns: tuple[str, ...], rows: list[dict[str, Any]]) 
     return path
 
 
-def _paired_dict(p: PairedRow) -> dict[str, Any]:
-    t = p.test
-    return {
-        "suite": p.suite,
-        "method": p.method,
-        "baseline": p.baseline,
-        "outcome": p.outcome,
-        "n_pairs": t.n_pairs,
-        "method_only": t.a_only,
-        "baseline_only": t.b_only,
-        "both": t.both,
-        "p_value": t.p_value,
-    }
-
-
 def write_report(run_dir: Path) -> list[Path]:
     """Every report file of ``run_dir``; returns their paths."""
     from jointpnp_cli.bench.plots import write_plots
@@ -101,10 +88,11 @@ def write_report(run_dir: Path) -> list[Path]:
     paired = paired_rows(table.records)
     paths = [
         write_csv(run_dir / "summary.csv", SUMMARY_COLUMNS, [s.row() for s in summaries]),
-        write_csv(run_dir / "paired.csv", PAIRED_COLUMNS, [_paired_dict(p) for p in paired]),
+        write_csv(run_dir / "paired.csv", PAIRED_COLUMNS, [p.row() for p in paired]),
     ]
     failures = failure_counts(table.records), step_failure_counts(table.records)
     md = summary_markdown(run_dir, table, manifest, summaries, paired, *failures)
     (run_dir / "summary.md").write_text(md, encoding="utf-8")
     paths.append(run_dir / "summary.md")
-    return paths + write_plots(run_dir, table.records, summaries)
+    paths += write_plots(run_dir, table.records, summaries)
+    return [*paths, write_report_html(run_dir, table.records, summaries, paired)]

@@ -8,6 +8,7 @@ import csv
 import json
 import math
 import shutil
+from html.parser import HTMLParser
 from pathlib import Path
 
 import numpy as np
@@ -250,7 +251,7 @@ def test_paired_tests_count_whole_sequences(sequence_run: tuple[Path, list[Path]
 
 def test_steps_plot_only_with_sequence_suites(sequence_run: tuple[Path, list[Path]], run_dir: Path) -> None:
     folder, paths = sequence_run
-    assert {p.name for p in paths} == {"summary.csv", "paired.csv", "summary.md", *PLOTS, "steps.png"}
+    assert {p.name for p in paths} == {"summary.csv", "paired.csv", "summary.md", *PLOTS, "steps.png", "report.html"}
     data = (folder / "plots" / "steps.png").read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
     assert not (run_dir / "plots" / "steps.png").exists()
@@ -266,3 +267,40 @@ def test_step_columns_of_single_step_suites_equal_trial_rates(run_dir: Path) -> 
                             ("step_place_ci_low", "place_ci_low"), ("step_place_ci_high", "place_ci_high"),
                             ("mean_steps_placed", "place_success_rate")):  # fmt: skip
             assert float(r[step]) == pytest.approx(float(r[trial]), abs=1e-9), (r["suite"], r["method"], step)
+
+
+class _Links(HTMLParser):
+    """Every href / src of a page, every trial row's data attributes, every filter's options."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.links: list[str] = []
+        self.rows: list[dict[str, str]] = []
+        self.options: list[str] = []
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        a = {k: v or "" for k, v in attrs}
+        self.links += [a[k] for k in ("href", "src") if k in a]
+        if tag == "tr" and "data-method" in a:
+            self.rows.append(a)
+        if tag == "option":
+            self.options.append(a["value"])
+
+
+def test_report_html_links_only_files_that_exist(run_dir: Path) -> None:
+    """``report.html``: one self-contained page, every trial a row with its suite, method and reason for the
+    filters, and every image or video it links present in the folder (relative links)."""
+    (run_dir / "trials" / "unreachable_target_000__joint__0" / "execution.mp4").write_bytes(b"\x00" * 16)
+    write_report(run_dir)
+    page = _Links()
+    page.feed((run_dir / "report.html").read_text(encoding="utf-8"))
+    assert page.links and all(not link.startswith(("/", "http")) for link in page.links)
+    assert all((run_dir / link).is_file() for link in page.links), page.links
+    assert "trials/unreachable_target_000__joint__0/final.png" in page.links
+    assert "trials/unreachable_target_000__joint__0/execution.mp4" in page.links
+    assert "plots/success.png" in page.links
+    records = list(csv.DictReader(FIXTURE.open()))
+    assert len(page.rows) == len(records)
+    assert {r["data-method"] for r in page.rows} == {r["method"] for r in records}
+    assert {r["data-reason"] for r in page.rows} == {r["failure_reason"] or "-" for r in records}
+    assert {"fell_over", "joint", "clutter_pack"} <= set(page.options)
