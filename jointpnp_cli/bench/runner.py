@@ -140,15 +140,38 @@ def scheduler_problems(address: str, timeout_s: float = CONNECT_TIMEOUT_S) -> li
         return [Problem("--scheduler", "scheduler", "an address tcp://HOST:PORT (port 1 to 65535)", address)]
     try:
         socket.create_connection((host, int(port)), timeout=timeout_s).close()
+        why = _not_a_scheduler(address, timeout_s)
     except TimeoutError:
         why = f"no answer within {timeout_s:g} s"
     except ConnectionRefusedError:
         why = "connection refused"
     except OSError as exc:
         why = exc.strerror or str(exc) or type(exc).__name__
-    else:
-        return []
-    return [Problem("--scheduler", "scheduler", SCHEDULER, f"{address}: {why}")]
+    return [Problem("--scheduler", "scheduler", SCHEDULER, f"{address}: {why}")] if why else []
+
+
+def _not_a_scheduler(address: str, timeout_s: float) -> str:
+    """'' when a Dask scheduler answers ``identity`` at ``address`` within ``timeout_s``, else what answered.
+
+    The client itself would wait forever on a listener that is not Dask; this asks under a hard deadline."""
+    import asyncio
+
+    from distributed.comm import connect
+
+    async def identity() -> Any:
+        comm = await connect(address, timeout=timeout_s)
+        try:
+            await comm.write({"op": "identity", "reply": True})
+            return await comm.read()
+        finally:
+            comm.abort()
+
+    try:
+        reply = asyncio.run(asyncio.wait_for(identity(), timeout_s))
+    except (TimeoutError, OSError, ValueError, TypeError) as exc:
+        return f"no Dask scheduler answered within {timeout_s:g} s ({type(exc).__name__})"
+    kind = reply.get("type") if isinstance(reply, dict) else None
+    return "" if kind == "Scheduler" else f"a Dask {kind or 'peer'} answered, not a scheduler"
 
 
 # ----------------------------------------------------------------------------- progress

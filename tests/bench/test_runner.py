@@ -202,3 +202,26 @@ def test_cli_benchmark_writes_the_run_folder_and_resumes(client: Any, tmp_path: 
 def test_cli_benchmark_bad_input_exits_2(tmp_path: Path, args: list[str], expect: str) -> None:
     result = CliRunner().invoke(app, ["benchmark", "--out", str(tmp_path / "run"), "--trial-fn", FAKE, *args])
     assert result.exit_code == 2 and expect in result.output and "Traceback" not in result.output
+
+
+def test_scheduler_address_is_probed_before_the_run(client: Any, monkeypatch: pytest.MonkeyPatch) -> None:
+    import socket
+
+    from jointpnp_cli.bench import runner
+
+    assert runner.scheduler_problems(client.scheduler_info()["address"]) == []
+    worker = next(iter(client.scheduler_info()["workers"]))
+    (problem,) = runner.scheduler_problems(worker)
+    assert problem.got == f"{worker}: a Dask Worker answered, not a scheduler"
+    with socket.socket() as listening:  # it listens, but says nothing: the client alone would wait forever
+        listening.bind(("127.0.0.1", 0))
+        listening.listen()
+        port = listening.getsockname()[1]
+        start = time.perf_counter()
+        (silent,) = runner.scheduler_problems(f"tcp://127.0.0.1:{port}", timeout_s=1.0)
+        assert "no Dask scheduler answered within 1 s" in silent.got and time.perf_counter() - start < 5
+    (refused,) = runner.scheduler_problems(f"tcp://127.0.0.1:{port}")
+    assert refused.field == "scheduler" and refused.got == f"tcp://127.0.0.1:{port}: connection refused"
+    for bad in ("nowhere", "tcp://127.0.0.1:99999", "tcp://127.0.0.1:x"):
+        (problem,) = runner.scheduler_problems(bad)
+        assert "tcp://HOST:PORT" in problem.expected and problem.got == bad
