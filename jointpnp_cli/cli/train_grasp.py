@@ -28,9 +28,9 @@ def validate(out_dir: Path | None, quick: bool, workers: int | None, skip_data: 
         cfg = check.attempt(resolve_config, overrides, quick, folder)
         if cfg is not None:
             check.folder(data_root(cfg), "grasp.data.out_dir")
-            if skip_data and not all((data_root(cfg) / s).is_dir() for s in ("train", "val")):
-                expected = "grasp data of a previous run (train/ and val/ shards); leave out --skip-data to make it"
-                check.add([Problem("--skip-data", "grasp.data.out_dir", expected, f"{data_root(cfg)}: none found")])
+            missing = [data_root(cfg) / s for s in ("train", "val") if skip_data and not (data_root(cfg) / s).is_dir()]
+            expected = "grasp data of a previous run (train/ and val/ shards); leave out --skip-data to make it"
+            check.add(Problem("--skip-data", "grasp.data.out_dir", expected, f"{path}: none found") for path in missing)
     check.done()
 
 
