@@ -37,7 +37,9 @@ STAGE_OF_PACKAGE = {
 # Execution phases that :class:`FailureStage` does not name, by the stage they belong to.
 STAGE_OF_PHASE = {
     "touchdown": FailureStage.DESCEND,
+    "unload": FailureStage.PLACE,
     "relax": FailureStage.PLACE,
+    "ease": FailureStage.PLACE,
     "open": FailureStage.PLACE,
     "retract": FailureStage.PLACE,
     "to_home": FailureStage.EXECUTE,
