@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
+from jointpnp_cli.config.schema.planning import PlanningConfig
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.init import (
@@ -141,6 +142,24 @@ def verdict(ctx: PlanContext, x: np.ndarray, reason: str = "") -> tuple[SolveSta
 
 def failed(status: SolveStatus, reason: str, t_init: float, t_solve: float = 0.0, **kw: object) -> MethodResult:
     return MethodResult(None, status, reason, None, t_init, t_solve, **kw)  # type: ignore[arg-type]
+
+
+def grasp_pool(pl: PlanningConfig) -> int:
+    """IK-feasible MDN grasps drawn by ``joint`` and ``sequential`` alike (each then solves ``n_inits``)."""
+    return 2 * pl.n_inits
+
+
+def rank_by_terms(prob: PickPlaceProblem, xs: np.ndarray) -> np.ndarray:
+    """Rows of ``xs`` (the problem's own variables) ordered by ``prob``'s terms: violation ≤ SCREEN_TOL first by
+    cost, the rest by violation (stable: ties keep the given order)."""
+    x = torch.as_tensor(xs, dtype=torch.float64, device=prob.device)
+    with torch.no_grad():
+        cost = torch.stack(list(prob.cost_terms(x).values())).sum(0).cpu().numpy()
+        cons = prob.constraint_terms(x)
+        viol = torch.stack([v.reshape(len(x), -1).clamp_min(0).amax(1) for v in cons.values()]).amax(0).cpu().numpy()
+    screened = viol <= SCREEN_TOL
+    order = sorted(range(len(xs)), key=lambda i: (not screened[i], cost[i] if screened[i] else viol[i]))
+    return xs[order]
 
 
 def grasp_samples(ctx: PlanContext, wanted: int) -> GraspSamples:

@@ -1,4 +1,7 @@
-"""``joint``: grasp × place initialisations ranked by the full cost, every cost and constraint solved at once."""
+"""``joint``: grasp × place initialisations ranked by the full cost, every cost and constraint solved at once.
+
+Budget (the same as ``sequential``'s): ``2·n_inits`` IK-feasible MDN grasps drawn, each paired with its best
+reachable placement, the ``n_inits`` best pairs by the full terms solved."""
 
 from __future__ import annotations
 
@@ -10,6 +13,7 @@ from jointpnp_cli.planning.methods.base import (
     by_cost,
     failed,
     finish,
+    grasp_pool,
     grasp_samples,
     pairs,
     place_inits,
@@ -21,7 +25,7 @@ from jointpnp_cli.planning.solver import SolveStatus, solve_ranked
 def joint(ctx: PlanContext) -> MethodResult:
     """Everything at once from ``n_inits`` (grasp, best place) initialisations."""
     start, pl = time.perf_counter(), ctx.cfg.planning
-    grasps = grasp_samples(ctx, 2 * pl.n_inits)
+    grasps = grasp_samples(ctx, grasp_pool(pl))
     if not len(grasps):
         return failed(SolveStatus.NO_INIT, "no IK-feasible grasp among the MDN samples", time.perf_counter() - start)
     xs = pairs(grasps, place_inits(ctx, grasps, pl.place_candidates, per_grasp=1))

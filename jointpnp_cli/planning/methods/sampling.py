@@ -1,6 +1,12 @@
 """``sampling``: ``sampling_n`` (grasp, place) pairs from the same priors, scored by the full cost (the least
 violating first); the best ``sampling_refine`` refined with the grasp fixed (q_place within ± ``sampling_trust``,
-no gradient through the grasp model); the best feasible pair is kept."""
+no gradient through the grasp model); the best feasible pair is kept.
+
+Budget: unlike ``joint`` and ``sequential`` (``2·n_inits`` grasps drawn, ``n_inits`` solved), sampling draws
+``3·sampling_grasps`` MDN grasps, keeps ``sampling_grasps`` (30) and scores ``sampling_n`` (450) pairs — the paper's
+sampling baseline (§V-A), which replaces optimisation by many samples; it solves only ``sampling_refine`` (3)
+local placement refinements. Its planning time is of the same order as the optimisers' (quickstart: 3.2 s against
+3.5–3.6 s), so it is compared at about equal compute, not at equal sample counts."""
 
 from __future__ import annotations
 

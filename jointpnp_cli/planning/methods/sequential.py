@@ -1,4 +1,8 @@
-"""``sequential``: the grasp problem alone from MDN inits, its best grasp frozen, then the placement that suits it."""
+"""``sequential``: the grasp problem alone from MDN inits, its best grasp frozen, then the placement that suits it.
+
+Budget (the same as ``joint``'s): ``2·n_inits`` IK-feasible MDN grasps drawn, the ``n_inits`` best by the grasp
+stage's own terms (violation ≤ ``SCREEN_TOL`` first by grasp cost, the rest by violation — as joint ranks its
+pairs by the full terms) solved; then ``n_inits`` placements for the frozen grasp."""
 
 from __future__ import annotations
 
@@ -11,7 +15,16 @@ from jointpnp_cli.planning.init import (
     GraspSamples,
     rank_grasps,
 )
-from jointpnp_cli.planning.methods.base import MethodResult, PlanContext, failed, finish, grasp_samples, place_inits
+from jointpnp_cli.planning.methods.base import (
+    MethodResult,
+    PlanContext,
+    failed,
+    finish,
+    grasp_pool,
+    grasp_samples,
+    place_inits,
+    rank_by_terms,
+)
 from jointpnp_cli.planning.problem import N_ARM, Stage
 from jointpnp_cli.planning.solver import SolveResult, SolveStatus, solve, solve_ranked
 
@@ -19,12 +32,12 @@ from jointpnp_cli.planning.solver import SolveResult, SolveStatus, solve, solve_
 def sequential(ctx: PlanContext) -> MethodResult:
     """Pick then place: the best grasp alone, frozen, then the placement that suits it."""
     start, pl = time.perf_counter(), ctx.cfg.planning
-    grasps = grasp_samples(ctx, pl.n_inits)
+    grasps = grasp_samples(ctx, grasp_pool(pl))
     if not len(grasps):
         return failed(SolveStatus.NO_INIT, "no IK-feasible grasp among the MDN samples", time.perf_counter() - start)
-    x0 = torch.cat([grasps.q, grasps.preshape[:, None]], 1).cpu().numpy()
-    t_init = time.perf_counter() - start
     gprob = ctx.problem(Stage.GRASP)
+    x0 = rank_by_terms(gprob, torch.cat([grasps.q, grasps.preshape[:, None]], 1).cpu().numpy())[: pl.n_inits]
+    t_init = time.perf_counter() - start
     first = solve(gprob, x0, pl.solver, str(ctx.device))
     stages = {"grasp": first.status.value}
     if not first.feasible:
