@@ -7,12 +7,16 @@ the object poses and finger contacts recorded at the end of each phase:
   after the lift, still touched by ≥ 2 finger links at the pre-place point (end of the transfer), and, when
   picking from clutter, no other object on the pick table knocked over by then;
 * **place success**: grasp success, the object not lost on the way down, and after release and settling it
-  rests on the placement surface (its lowest point within ``height_tol`` of the region table's top; on a
-  stack: touching the support block, its lowest point within ``height_tol`` of the support's top), its centre
-  (bounding-box centre, x-y) inside the region (``task.bounds`` or the region table's footprint) ±
-  ``region_margin``, upright (tilt < ``tilt_max_deg`` from how it stood at the start — or, on a stack, from the
-  planned orientation, which may lay it on a side), and every other object still upright and within
-  ``knocked_shift`` m of where it was;
+  rests on the placement surface (its contact distance to the region table's top within ``height_tol``, from
+  Bullet's closest points with an upward normal — not from ``getAABB``, which for convex-hull meshes reaches
+  ≈ 3 cm below the mesh; on a stack: touching the support block's top within ``height_tol`` and its lowest point
+  within ``height_tol`` of the support's top, both from the true geometry), its centre (the centre of its true
+  x-y extents) inside the region (``task.bounds`` or the region table's footprint) ± ``region_margin``, upright
+  (tilt < ``tilt_max_deg`` from how it stood at the start — or, on a stack, from the planned orientation, which
+  may lay it on a side), every other object still upright and within ``knocked_shift`` m of where it was, and
+  for inline its centre within ``LINE_TOL`` of the line, its footprint overlapping none of the objects placed
+  before it (:mod:`jointpnp_cli.execution.task_measures`, which also measures a stack's centre offset and a
+  pack's achieved bounding-box area);
 * **placement likelihood**: ``likelihood(pose)`` of the achieved 4×4 body pose when the placement succeeded, else
   0 (the callable comes from the caller, so this module does not import the planner).
 
@@ -25,7 +29,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from typing import Any
 
@@ -33,7 +37,9 @@ import numpy as np
 
 from jointpnp_cli.config.schema.motion import OutcomeConfig
 from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.execution.footprint import centre_xy, extents, rests_on_top, surface_gap
 from jointpnp_cli.execution.record import Execution
+from jointpnp_cli.execution.task_measures import LINE_TOL, TaskMeasures, measure
 from jointpnp_cli.geometry import Pose, quat_to_matrix
 from jointpnp_cli.scene.spec import SceneSpec, TaskSpec
 from jointpnp_cli.sim.world import World
@@ -56,6 +62,8 @@ class OutcomeReason(StrEnum):
     NOT_ON_STACK = "not_on_stack"
     OUTSIDE_REGION = "outside_region"
     FELL_OVER = "fell_over"
+    OFF_LINE = "off_line"
+    OVERLAPS_PREVIOUS = "overlaps_previous"
 
 
 @dataclass(frozen=True)
@@ -64,8 +72,9 @@ class Outcome:
     ``lift``, ``transfer``, ``descend``, ``place``, …) and ``failure_reason`` an :class:`OutcomeReason`, both "" on
     success. ``object_pose`` (4, 4): the pick object's final world pose (body frame); ``lifted_m``: its rise after
     the lift (m); ``tilt_deg``: its final tilt from its start orientation;
-    ``surface_gap_m``: its lowest point above the region table's top (m); ``region_distance_m``: how far (m) its
-    centre lies outside the region (≤ 0 inside); ``knocked_over``: the other objects knocked over, sorted."""
+    ``surface_gap_m``: its contact distance to the region table's top (m; NaN: not above it);
+    ``region_distance_m``: how far (m) its centre lies outside the region (≤ 0 inside); ``knocked_over``: the
+    other objects knocked over, sorted; ``measures``: the task's own measures (:class:`TaskMeasures`)."""
 
     grasp_success: bool
     place_success: bool
@@ -78,6 +87,7 @@ class Outcome:
     tilt_deg: float
     surface_gap_m: float
     region_distance_m: float
+    measures: TaskMeasures = field(default_factory=TaskMeasures)
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -86,7 +96,7 @@ class Outcome:
             "failure_stage": self.failure_stage, "failure_reason": self.failure_reason,
             "object_pose": self.object_pose.tolist(), "lifted_m": self.lifted_m, "tilt_deg": self.tilt_deg,
             "surface_gap_m": self.surface_gap_m, "region_distance_m": self.region_distance_m,
-        }  # fmt: skip
+        } | self.measures.to_json()  # fmt: skip
 
 
 # ----------------------------------------------------------------------------- measurements
@@ -128,16 +138,12 @@ def outside_distance(xy: np.ndarray, bounds: tuple[float, float, float, float]) 
     return float(np.hypot(max(dx, 0.0), max(dy, 0.0)))
 
 
-def _aabb(world: World, name: str) -> tuple[np.ndarray, np.ndarray]:
-    low, high = world.client.getAABB(world.body_ids[name])
-    return np.array(low), np.array(high)
-
-
 def _rests_on(world: World, name: str, support: str, tol: float) -> bool:
-    """Whether ``name`` rests on the object ``support``: touching it (within ``tol``), its lowest point within
-    ``tol`` of the support's top."""
-    touching = world.client.getClosestPoints(world.body_ids[name], world.body_ids[support], distance=tol)
-    return bool(touching) and abs(_aabb(world, support)[1][2] - _aabb(world, name)[0][2]) <= tol
+    """Whether ``name`` rests on the object ``support``: touching its top (an upward contact within ``tol``) and
+    its lowest point within ``tol`` of the support's highest (true geometry, not the margin-padded AABB)."""
+    body, under = world.body_ids[name], world.body_ids[support]
+    low, top = extents(world.client, body)[0][2], extents(world.client, under)[1][2]
+    return rests_on_top(world.client, body, under, tol) and abs(top - low) <= tol
 
 
 # ----------------------------------------------------------------------------- judgement
@@ -172,7 +178,7 @@ def _grasp_failure(ex: Execution, world: World, scene: SceneSpec, cfg: OutcomeCo
 
 
 def _place_failure(ex: Execution, world: World, scene: SceneSpec, task: TaskSpec, cfg: OutcomeConfig,
-                   support: str | None, upright: Pose) -> _Judged | None:  # fmt: skip
+                   support: str | None, upright: Pose, measures: TaskMeasures) -> _Judged | None:  # fmt: skip
     """Why the placement failed after a successful grasp (None when it succeeded), from the final state."""
     if ex.stopped_in == "descend":  # a stop after the release (retract) leaves a placement to judge
         return _Judged(
@@ -186,23 +192,26 @@ def _place_failure(ex: Execution, world: World, scene: SceneSpec, task: TaskSpec
     if support is not None:
         if not _rests_on(world, ex.pick, support, cfg.height_tol):
             return _Judged("place", OutcomeReason.NOT_ON_STACK)
-    elif abs(_surface_gap(world, ex.pick, scene, task)) > cfg.height_tol:
+    elif not abs(_surface_gap(world, ex.pick, task)) <= cfg.height_tol:  # NaN (not above the table) fails too
         return _Judged("place", OutcomeReason.NOT_ON_SURFACE)
     if _region_distance(world, ex.pick, scene, task) > cfg.region_margin:
         return _Judged("place", OutcomeReason.OUTSIDE_REGION)
     if tilt_from(upright, now[ex.pick]) >= cfg.tilt_max_deg:
         return _Judged("place", OutcomeReason.FELL_OVER)
+    if task.cost == "inline" and not measures.line_distance_m <= LINE_TOL:
+        return _Judged("place", OutcomeReason.OFF_LINE)
+    if measures.overlaps:
+        return _Judged("place", OutcomeReason.OVERLAPS_PREVIOUS)
     return None
 
 
-def _surface_gap(world: World, name: str, scene: SceneSpec, task: TaskSpec) -> float:
-    """Height (m) of the object's lowest point above the region table's top."""
-    return float(_aabb(world, name)[0][2] - scene.table(task.region).top_z)
+def _surface_gap(world: World, name: str, task: TaskSpec) -> float:
+    """Contact distance (m) of the object to the region table's top (NaN: not above it)."""
+    return surface_gap(world.client, world.body_ids[name], world.table_ids[task.region])
 
 
 def _region_distance(world: World, name: str, scene: SceneSpec, task: TaskSpec) -> float:
-    low, high = _aabb(world, name)
-    return outside_distance(0.5 * (low + high)[:2], region_bounds(scene, task))
+    return outside_distance(centre_xy(world.client, world.body_ids[name]), region_bounds(scene, task))
 
 
 def judge(
@@ -216,6 +225,7 @@ def judge(
     task: TaskSpec | None = None,
     support: str | None = None,
     upright: Pose | None = None,
+    placed: tuple[str, ...] = (),
 ) -> Outcome:
     """Judge ``execution`` of ``pick`` in ``world`` (its state now: after the release and settling).
 
@@ -223,7 +233,8 @@ def judge(
     ``cfg``: the whole config or its ``outcome`` group; ``likelihood``: G(4×4 achieved body pose, world) → [0, 1]
     (None: NaN for a success, unknown); ``task``: the task to judge against (default ``scene.task``);
     ``support``: the object the placement must rest on (a stack; None: the region table); ``upright``: the body
-    pose whose world-up must stay up (default: the start pose; a stack's plan may lay a block on its side).
+    pose whose world-up must stay up (default: the start pose; a stack's plan may lay a block on its side);
+    ``placed``: the objects placed before this one (a sequence: an inline step must not overlap them).
     """
     ocfg = cfg.outcome if isinstance(cfg, Config) else cfg
     task = task or scene.task
@@ -234,8 +245,9 @@ def judge(
     lifted = float(lift.poses[pick].position[2] - start.position[2]) if lift is not None else 0.0
     failure = _grasp_failure(execution, world, scene, ocfg, lifted)
     grasp_ok = failure is None
+    measures = measure(world.client, world.body_ids, task, pick, placed, support)
     if failure is None:
-        failure = _place_failure(execution, world, scene, task, ocfg, support, upright or start)
+        failure = _place_failure(execution, world, scene, task, ocfg, support, upright or start, measures)
     place_ok = failure is None
     pose = final.matrix()
     value = (math.nan if likelihood is None else float(likelihood(pose))) if place_ok else 0.0
@@ -244,7 +256,7 @@ def judge(
         grasp_ok, place_ok, value, knocked_objects(execution.start_poses, world.object_poses(), ocfg, others),
         failure.stage if failure else "", failure.reason if failure else "", pose, lifted,
         tilt_from(upright or start, final),
-        _surface_gap(world, pick, scene, task), _region_distance(world, pick, scene, task),
+        _surface_gap(world, pick, task), _region_distance(world, pick, scene, task), measures,
     )  # fmt: skip
 
 
