@@ -69,7 +69,7 @@ def run_trial(
         repeat=repeat,
         seed=seed,
         status="ok" if grasp else "exec_failed",
-        failure_stage="" if place else ("grasp" if not grasp else "place"),
+        failure_stage="" if place else ("close" if not grasp else "place"),
         failure_reason="" if place else ("dropped" if not grasp else "fell_over"),
         grasp_success=np.bool_(grasp) if mode == "numpy" else grasp,
         place_success=place,

@@ -153,9 +153,11 @@ class _Runner:
         q = np.array([s[0] for s in self.client.getJointStates(self.robot, self.world.arm_joints)])
         ph.track(np.abs(q - self.q_cmd))
         if ph.steps % self.ex.check_every == 0:
-            speeds = {n: self.world.object_speed(n) for n in self.world.body_ids}
+            speeds = {n: _finite_or_inf(self.world.object_speed(n)) for n in self.world.body_ids}
             ph.peak_speed = max(ph.peak_speed, *speeds.values(), 0.0)
             ph.pick_peak_speed = max(ph.pick_peak_speed, speeds[self.pick])
+            if ph.peak_speed > self.ex.explosion_speed and not self.stop_reason:
+                self.stop_reason = "exploded"  # the physics blew up: stop and let the judge say so
         if self.hook is not None and self.step_count % self.hook_every == 0:
             self.hook(StepInfo(ph.name, self.step_count, self.step_count * self.dt, self.world, self.hand))
 
@@ -212,6 +214,7 @@ class _Runner:
             self.step()
             if carry and (k + 1) % self.ex.check_every == 0 and self.lost():
                 self.stop_reason = "object_lost"
+            if self.stop_reason:
                 break
             if guarded and (k + 1) % GUARD_EVERY == 0 and self.supported():
                 self.command(self.world.arm_q(), np.zeros(7))
@@ -285,13 +288,20 @@ class _Runner:
         """``seconds`` with the arm holding its last target (the hand does what it was told)."""
         self.begin(name)
         self.command(self.q_cmd, np.zeros(7))
+        stopped = bool(self.stop_reason)  # after a stop (the final settle) the world settles in full
         for k in range(max(0, round(seconds / self.dt))):
             self.step()
             if check and (k + 1) % self.ex.check_every == 0 and self.lost():
                 self.stop_reason = "object_lost"
+            if self.stop_reason and not stopped:
                 break
         self.end()
         return not self.stop_reason
+
+
+def _finite_or_inf(speed: float) -> float:
+    """A speed as measured, or infinity when the physics produced NaN (it must not look calm)."""
+    return speed if math.isfinite(speed) else math.inf
 
 
 # ----------------------------------------------------------------------------- execute

@@ -62,6 +62,7 @@ class OutcomeReason(StrEnum):
     NOT_ON_STACK = "not_on_stack"
     OUTSIDE_REGION = "outside_region"
     FELL_OVER = "fell_over"
+    EXPLODED = "exploded"  # the physics blew up (an object faster than execution.explosion_speed, or NaN)
     OFF_LINE = "off_line"
     OVERLAPS_PREVIOUS = "overlaps_previous"
 
@@ -159,6 +160,8 @@ def _grasp_failure(ex: Execution, world: World, scene: SceneSpec, cfg: OutcomeCo
     """Why the grasp failed (None when it succeeded), in execution order."""
     pick, start = ex.pick, ex.start_poses
     approach, close, lift, transfer = (ex.phase(n) for n in ("approach", "close", "lift", "transfer"))
+    if ex.stop_reason == "exploded":
+        return _Judged(ex.stopped_in, OutcomeReason.EXPLODED)
     if ex.stop_reason == "arm_blocked" and ex.stopped_in in ("to_pregrasp", "approach", "lift", "transfer"):
         return _Judged(ex.stopped_in, OutcomeReason.ARM_BLOCKED)
     if approach is not None and knocked(start[pick], approach.poses[pick], cfg):

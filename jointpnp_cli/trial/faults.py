@@ -34,17 +34,6 @@ STAGE_OF_PACKAGE = {
     "jointpnp_cli.motion": FailureStage.MOTION,
     "jointpnp_cli.execution": FailureStage.EXECUTE,
 }
-# Execution phases that :class:`FailureStage` does not name, by the stage they belong to.
-STAGE_OF_PHASE = {
-    "touchdown": FailureStage.DESCEND,
-    "unload": FailureStage.PLACE,
-    "relax": FailureStage.PLACE,
-    "ease": FailureStage.PLACE,
-    "open": FailureStage.PLACE,
-    "retract": FailureStage.PLACE,
-    "to_home": FailureStage.EXECUTE,
-    "settle": FailureStage.EXECUTE,
-}
 
 
 def stage_of(exc: BaseException, result: Trial) -> FailureStage:
@@ -97,8 +86,6 @@ def _finite(poses: Iterable[Pose]) -> bool:
 
 def phase_stage(phase: str) -> FailureStage:
     """The :class:`FailureStage` of an execution phase."""
-    if phase in STAGE_OF_PHASE:
-        return STAGE_OF_PHASE[phase]
     values: Mapping[str, FailureStage] = {s.value: s for s in FailureStage}
     return values.get(phase, FailureStage.EXECUTE)
 

@@ -141,7 +141,8 @@ def test_an_exploded_execution_is_an_exec_failed_row_in_its_phase() -> None:
     rec = result.record
     assert (rec.status, rec.failure_stage, rec.failure_reason) == ("exec_failed", "transfer", "exploded")
     assert not rec.grasp_success and not rec.place_success and rec.placement_likelihood == 0.0
-    assert phase_stage("retract") == "place" and phase_stage("settle") == "execute" and phase_stage("lift") == "lift"
+    assert phase_stage("retract") == "retract" and phase_stage("settle") == "settle" and phase_stage("lift") == "lift"
+    assert phase_stage("a_new_phase") == "execute"
 
 
 def test_a_sequence_names_the_step_that_blew_up() -> None:
