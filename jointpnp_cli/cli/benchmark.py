@@ -28,6 +28,9 @@ def benchmark(
     timeout: Annotated[
         float | None, typer.Option(help="Seconds per trial before a timeout row (default 900; 0: none)")
     ] = None,
+    video: Annotated[
+        str | None, typer.Option(help="execution.mp4 per trial: failures (default), all or none (pipeline.video)")
+    ] = None,
     trial_fn: Annotated[str | None, typer.Option(hidden=True, help="module:function of the trial (tests)")] = None,
     overrides: Overrides = None,
 ) -> None:
@@ -39,9 +42,11 @@ def benchmark(
     from jointpnp_cli.bench.command import benchmark as run_benchmark
 
     quiet_pybullet()
+    videos = () if resume is not None and video is None else (f"pipeline.video={video or 'failures'}",)
     args = BenchmarkArgs(
-        suite, method, n_scenes, repeats, workers, scheduler, out_dir, resume, timeout, trial_fn, tuple(overrides or ())
-    )
+        suite, method, n_scenes, repeats, workers, scheduler, out_dir, resume, timeout, trial_fn,
+        (*videos, *(overrides or ())),
+    )  # fmt: skip
     try:
         run_benchmark(args, out)
     except KeyboardInterrupt:

@@ -100,6 +100,7 @@ def plan(
         typer.Option("--out", help="Folder for plan.json, outcome.json, pictures (default: results/plan/...)"),
     ] = None,
     gui: Annotated[bool, typer.Option(help="Show PyBullet's window while executing (needs a display)")] = False,
+    video: Annotated[bool, typer.Option(help="Write execution.mp4 (10 frames per simulated second)")] = False,
     overrides: Overrides = None,
 ) -> None:
     """Plan one pick and place and execute it in PyBullet: sense, SDF, grasp model, the method's optimisation,
@@ -109,6 +110,7 @@ def plan(
     stage failed (the stage and its reason are printed), 2 on bad input.
     """
     quiet_pybullet()
-    code = plan_scene_file(scene, method, execute, out_dir, overrides or [], out, gui)
+    extra = ["pipeline.video=all"] if video else []
+    code = plan_scene_file(scene, method, execute, out_dir, [*extra, *(overrides or [])], out, gui)
     if code:
         raise typer.Exit(code)

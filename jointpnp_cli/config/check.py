@@ -22,6 +22,7 @@ CHOICES: dict[str, tuple[str, ...]] = {
     "sdf.method": ("brushfire", "edt"),
     "perception.frame_yaw": ("min_area", "world"),
     "grasp.train.class_weight": ("balanced", "none"),
+    "pipeline.video": ("none", "failures", "all"),
 }
 
 

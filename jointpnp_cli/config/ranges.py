@@ -179,7 +179,8 @@ RANGES: dict[str, Range] = {
     "execution.blocked_tol": _pos(RAD), "execution.explosion_speed": _pos("m/s"),
     "outcome.lift_min": _nonneg(M), "outcome.tilt_max_deg": ANGLE, "outcome.knocked_tilt_deg": ANGLE,
     "outcome.knocked_shift": _pos(M), "outcome.height_tol": _pos(M),
-    "pipeline.motion_retries": COUNT,
+    "pipeline.motion_retries": COUNT, "pipeline.video_fps": _pos("frames/s"), "pipeline.video_width": COUNT,
+    "pipeline.video_height": COUNT,
 }  # fmt: skip
 
 _ANY = Range()

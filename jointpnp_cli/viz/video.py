@@ -8,6 +8,7 @@ imageio's ffmpeg (the ``imageio-ffmpeg`` wheel ships the binary; nothing is down
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import imageio.v2 as imageio
@@ -25,8 +26,9 @@ MACRO_BLOCK = 16  # H.264 wants frame sides divisible by this; frames are padded
 class VideoRecorder:
     """Collects frames while an execution runs (pass :meth:`hook` to ``execute``), then writes them."""
 
-    def __init__(self, cfg: Config, fps: float = FPS) -> None:
-        self.camera = render_camera(cfg.sim.render)
+    def __init__(self, cfg: Config, fps: float = FPS, size: tuple[int, int] | None = None) -> None:
+        camera = render_camera(cfg.sim.render)
+        self.camera = camera if size is None else replace(camera, width=size[0], height=size[1])
         self.renderer = cfg.sim.camera.renderer
         self.fps = float(fps)
         self.frames: list[np.ndarray] = []
@@ -50,6 +52,17 @@ class VideoRecorder:
         frames: list = list(self.frames)  # imageio's stubs want a list of ArrayLike
         imageio.mimwrite(out, frames, fps=self.fps, codec="libx264", quality=6, macro_block_size=MACRO_BLOCK)
         return out
+
+
+def recorder_for(cfg: Config) -> VideoRecorder | None:
+    """The recorder ``pipeline.video`` asks for (None: no video), at ``pipeline.video_*``."""
+    pl = cfg.pipeline
+    return None if pl.video == "none" else VideoRecorder(cfg, pl.video_fps, (pl.video_width, pl.video_height))
+
+
+def keep_video(cfg: Config, placed: bool) -> bool:
+    """Whether a trial's video is written: ``all``, or ``failures`` and the object was not placed."""
+    return cfg.pipeline.video == "all" or (cfg.pipeline.video == "failures" and not placed)
 
 
 def _padded(rgb: np.ndarray) -> np.ndarray:
