@@ -182,7 +182,8 @@ def _same(given: Any, kept: Any, option: str) -> None:
         raise InputError.single(option, option.lstrip("-"), expected, str(given))
 
 
-def _load_config(run_dir: Path) -> Config:
+def load_run_config(run_dir: Path) -> Config:
+    """A run folder's own resolved ``config.yaml`` as a :class:`Config` (an :class:`InputError` when unreadable)."""
     from jointpnp_cli.config.schema.root import Config as Schema
 
     path = run_dir / CONFIG
@@ -211,7 +212,7 @@ def resume_run(args: BenchmarkArgs) -> Run:
     found.attempt(_same, args.timeout_s, spec.timeout_s or 0.0, "--timeout")
     found.attempt(_same, args.trial_fn, spec.trial_fn, "--trial-fn")
     found.attempt(_positive, args.workers, "--workers")
-    cfg = found.attempt(_load_config, run_dir)
+    cfg = found.attempt(load_run_config, run_dir)
     scenes = found.attempt(load_run_scenes, run_dir, manifest["scenes"])
     found.add(environment_problems(cfg, spec.trial_fn, run_dir, args.scheduler, "--resume"))
     found.raise_any()

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from jointpnp_cli.cli import benchmark, config, plan, render, report, scenes, train_grasp
+from jointpnp_cli.cli import benchmark, config, plan, render, replay, report, scenes, train_grasp
 from jointpnp_cli.cli.app import app
 
-VERBS = (benchmark, config, plan, render, report, scenes, train_grasp)
+VERBS = (benchmark, config, plan, render, replay, report, scenes, train_grasp)
 
 
 def main() -> None:

@@ -51,3 +51,7 @@ def test_two_trials_through_dask_write_every_file_and_resume_adds_nothing(tmp_pa
     again = runner.invoke(app, ["benchmark", "--resume", str(run), "--workers", "2"])
     assert again.exit_code == 0, again.output
     assert _rows(run) == rows
+
+    # one trial of the fresh run re-run from its own files reproduces its row (every non-time column)
+    replayed = runner.invoke(app, ["replay", str(run), "unreachable_target_000", "joint"])
+    assert replayed.exit_code == 0 and "reproduced" in replayed.output, replayed.output
