@@ -36,6 +36,7 @@ from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError, Problem, Problems
 from jointpnp_cli.grasp.model import checkpoint_problems
 from jointpnp_cli.planning.methods.registry import METHOD_NAMES
+from jointpnp_cli.scene.files import user_suites
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.trial.preflight import planner_problems
 
@@ -57,6 +58,7 @@ class BenchmarkArgs:
     timeout_s: float | None = None
     trial_fn: str | None = None
     overrides: tuple[str, ...] = ()
+    scenes: tuple[Path, ...] = ()  # a user's scene files, folders or globs (instead of built-in suites)
 
 
 def _names(value: str | None, default: tuple[str, ...], allowed: tuple[str, ...], option: str) -> tuple[str, ...]:
@@ -89,7 +91,10 @@ def spec_from_args(args: BenchmarkArgs) -> BenchmarkSpec:
     for value, option in ((args.n_scenes, "--n-scenes"), (args.repeats, "--repeats"), (args.workers, "--workers")):
         found.attempt(_positive, value, option)
     timeout = found.attempt(_timeout, args.timeout_s)
-    suites = found.attempt(_names, args.suite, PAPER_SUITES, SUITES, "--suite")
+    if args.scenes and (args.suite is not None or args.n_scenes is not None):
+        found.add([Problem("--scenes", "--scenes", "no --suite or --n-scenes with it (the files are the suites)")])
+    user = found.attempt(user_suites, args.scenes) if args.scenes else None
+    suites = tuple(user) if user is not None else found.attempt(_names, args.suite, PAPER_SUITES, SUITES, "--suite")
     methods = found.attempt(_names, args.method, METHOD_NAMES, METHOD_NAMES, "--method")
     found.raise_any()
     assert suites is not None and methods is not None and timeout is not None
@@ -153,7 +158,10 @@ def new_run(args: BenchmarkArgs, console: Console) -> Run:
     found.add(environment_problems(cfg, args.trial_fn or DEFAULT_TRIAL_FN, run_dir, args.scheduler))
     found.raise_any()
     assert spec is not None and cfg is not None
-    chosen = {suite: suite_scenes(suite, spec.n_scenes, cfg) for suite in spec.suites}
+    if args.scenes:
+        chosen = {suite: [(s, "user") for s in items] for suite, items in user_suites(args.scenes).items()}
+    else:
+        chosen = {suite: suite_scenes(suite, spec.n_scenes, cfg) for suite in spec.suites}
     run_dir.mkdir(parents=True, exist_ok=True)
     (run_dir / CONFIG).write_text(to_yaml(cfg), encoding="utf-8")
     entries = save_run_scenes(run_dir, chosen)

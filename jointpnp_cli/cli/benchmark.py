@@ -28,6 +28,10 @@ def benchmark(
     timeout: Annotated[
         float | None, typer.Option(help="Seconds per trial before a timeout row (default 900; 0: none)")
     ] = None,
+    scenes: Annotated[
+        str | None,
+        typer.Option(help="Your own scene files, folders or globs, comma-separated: suites by their suite field"),
+    ] = None,
     video: Annotated[
         str | None, typer.Option(help="execution.mp4 per trial: failures (default), all or none (pipeline.video)")
     ] = None,
@@ -45,7 +49,7 @@ def benchmark(
     videos = () if resume is not None and video is None else (f"pipeline.video={video or 'failures'}",)
     args = BenchmarkArgs(
         suite, method, n_scenes, repeats, workers, scheduler, out_dir, resume, timeout, trial_fn,
-        (*videos, *(overrides or ())),
+        (*videos, *(overrides or ())), tuple(Path(p) for p in (scenes or "").split(",") if p.strip()),
     )  # fmt: skip
     try:
         run_benchmark(args, out)

@@ -16,6 +16,7 @@ from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.config.ranges import SEED_MAX
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import Problem
+from jointpnp_cli.scene.files import scene_files
 from jointpnp_cli.scene.generate import SUITES, generate_suite, quickstart_scene, write_suite
 from jointpnp_cli.scene.spec import SceneSpec, save_scene
 from jointpnp_cli.sim.check import check_scene_physics
@@ -48,16 +49,6 @@ def generate_scenes(
         paths.append(path)
     console.print(f"wrote {len(paths)} scenes to {folder} in {time.perf_counter() - start:.1f} s")
     return paths
-
-
-def scene_files(paths: list[Path]) -> tuple[list[Path], list[Problem]]:
-    """The scene YAML files of ``paths`` (folders expanded, sorted), and a problem per path that does not exist."""
-    expected = "an existing scene file or folder"
-    missing = [Problem(str(p), "path", expected, "not found") for p in paths if not p.exists()]
-    files: list[Path] = []
-    for path in (p for p in paths if p.exists()):
-        files.extend(sorted(path.rglob("*.yaml")) if path.is_dir() else [path])
-    return files, missing
 
 
 def check_scenes(paths: list[Path], physics: bool, overrides: list[str], console: Console) -> None:

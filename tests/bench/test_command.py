@@ -17,6 +17,7 @@ runner = CliRunner()
 SMALL = ["sim.render.width=320", "sim.render.height=240"]
 RUN_FILES = ("config.yaml", "manifest.json", "trials.csv", "summary.csv", "summary.md")
 PLOTS = ("success.png", "likelihood.png", "runtime.png", "executions.png")
+QUICKSTART = Path(__file__).resolve().parents[2] / "scenes" / "examples" / "quickstart.yaml"
 
 pytestmark = [pytest.mark.sim, pytest.mark.slow]
 
@@ -55,3 +56,23 @@ def test_two_trials_through_dask_write_every_file_and_resume_adds_nothing(tmp_pa
     # one trial of the fresh run re-run from its own files reproduces its row (every non-time column)
     replayed = runner.invoke(app, ["replay", str(run), "unreachable_target_000", "joint"])
     assert replayed.exit_code == 0 and "reproduced" in replayed.output, replayed.output
+
+
+def test_a_folder_of_own_scene_files_is_benchmarked_as_its_suite_and_resumes(tmp_path: Path) -> None:
+    """`--scenes FOLDER`: two scene files of suite "mine" (the quickstart, and the quickstart with its box turned),
+    the real pipeline, one method: 2 rows in suite "mine"; a resume adds nothing."""
+    folder = tmp_path / "scenes"
+    folder.mkdir()
+    text = QUICKSTART.read_text().replace("suite: examples", "suite: mine")
+    (folder / "a.yaml").write_text(text.replace("name: quickstart", "name: mine_a"))
+    (folder / "b.yaml").write_text(text.replace("name: quickstart", "name: mine_b").replace("yaw: 0.0", "yaw: 0.3", 1))
+    run = tmp_path / "run"
+    args = ["benchmark", "--scenes", str(folder), "--method", "joint", "--workers", "2", "--out", str(run), *SMALL]
+    result = runner.invoke(app, args)
+    assert result.exit_code == 0, result.output
+    rows = _rows(run)
+    assert sorted((r["suite"], r["scene"]) for r in rows) == [("mine", "mine_a"), ("mine", "mine_b")]
+    assert (run / "scenes" / "mine" / "mine_a.yaml").exists() and (run / "report.html").exists()
+    again = runner.invoke(app, ["benchmark", "--resume", str(run), "--workers", "2"])
+    assert again.exit_code == 0, again.output
+    assert _rows(run) == rows
