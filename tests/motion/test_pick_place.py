@@ -37,9 +37,15 @@ def quickstart():
 
 
 def test_plan_pick_place_on_quickstart_joins_up(quickstart) -> None:
-    scene, cfg, plan, obs = quickstart
-    motion = plan_pick_place(plan, scene, obs, cfg.robot.home, cfg, seed=0)
-    assert isinstance(motion, PickPlaceMotion), motion
+    """The first of the plan's feasible candidates (best first, as a trial tries them) with a whole motion: its
+    segments join up, end at the planned configurations, and the same query plans the same motion again."""
+    scene, cfg, best, obs = quickstart
+    tries = [(c, plan_pick_place(c, scene, obs, cfg.robot.home, cfg, seed=0)) for c in best.candidates()]
+    first = next((k for k, (_, m) in enumerate(tries) if isinstance(m, PickPlaceMotion)), None)
+    assert first is not None, [m for _, m in tries]
+    plan, motion = tries[first]
+    assert isinstance(motion, PickPlaceMotion)
+    assert all(isinstance(m, MotionFailure) and m.reason for _, m in tries[:first])  # typed, named failures before
     segments = motion.segments()
     assert [s.name for s in segments] == ["to_pregrasp", "approach", "lift", "transfer", "descend", "retract"]
     np.testing.assert_array_equal(segments[0].start, cfg.robot.home)
@@ -56,7 +62,7 @@ def test_plan_pick_place_on_quickstart_joins_up(quickstart) -> None:
 
 def test_plan_pick_place_names_a_home_in_collision(quickstart) -> None:
     scene, cfg, plan, obs = quickstart
-    q_home = np.array(plan.q_grasp) + np.array([0.0, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0])  # down into the pick table
+    q_home = np.array([-0.69, 2.0, 0.0, 0.0, 0.0, 0.0, 0.0])  # the arm swung toward the pick table and down into it
     failure = plan_pick_place(plan, scene, obs, q_home, cfg, seed=0)
     assert isinstance(failure, MotionFailure)
     assert (failure.stage, failure.reason) == ("to_pregrasp", "start_in_collision")
