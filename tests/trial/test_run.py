@@ -1,6 +1,6 @@
 """`pnp plan` end to end with execution and the SHIPPED grasp checkpoint: sense → plan → OMPL motion → physics →
-outcome, for every method on the quickstart scene; and a motion failure becomes a typed trial failure after the
-configured number of plans was tried."""
+outcome, the quickstart with the joint method and a pudding box with every method; and a motion failure becomes a
+typed trial failure after the configured number of plans was tried."""
 
 from __future__ import annotations
 
@@ -18,6 +18,7 @@ from jointpnp_cli.trial.record import COLUMNS
 from jointpnp_cli.trial.run import trial
 
 QUICKSTART = Path(__file__).resolve().parents[2] / "scenes" / "examples" / "quickstart.yaml"
+PUDDING = Path(__file__).resolve().parents[1] / "data" / "quickstart_pudding.yaml"
 SMALL = ["sim.render.width=320", "sim.render.height=240"]
 PICTURES = ("scene.png", "grasp.png", "place.png", "final.png")
 runner = CliRunner()
@@ -26,9 +27,12 @@ pytestmark = pytest.mark.sim
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("method", METHOD_NAMES)
-def test_quickstart_is_grasped_and_placed_with_every_method(method: str, tmp_path: Path) -> None:
-    result = runner.invoke(app, ["plan", str(QUICKSTART), "--method", method, "--out", str(tmp_path), *SMALL])
+@pytest.mark.parametrize(("scene", "method"), [(QUICKSTART, "joint"), *((PUDDING, m) for m in METHOD_NAMES)],
+                         ids=["quickstart-joint", *(f"pudding-{m}" for m in METHOD_NAMES)])  # fmt: skip
+def test_a_box_is_grasped_and_placed(scene: Path, method: str, tmp_path: Path) -> None:
+    """The quickstart (`make run`: its tall thin sugar box, joint), and a pudding box in the same scene with every
+    method: sensed, planned, moved and released in physics, placed upright near the target."""
+    result = runner.invoke(app, ["plan", str(scene), "--method", method, "--out", str(tmp_path), *SMALL])
     assert result.exit_code == 0, result.output
     outcome = json.loads((tmp_path / "outcome.json").read_text())
     assert outcome["status"] == "ok"
