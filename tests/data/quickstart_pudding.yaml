@@ -1,4 +1,4 @@
-# The quickstart with a pudding box (0.09 × 0.035 × 0.11 m) as the pick object: every method grasps and places it
+# The quickstart with a pudding box (0.11 × 0.035 × 0.089 m) as the pick object: every method grasps and places it
 # (tests/trial/test_run.py); the quickstart's sugar box (0.175 m tall, 0.04 m thin) is the harder case.
 name: quickstart_pudding
 suite: examples
