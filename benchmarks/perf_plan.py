@@ -33,6 +33,7 @@ from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.perception.sense import sense
 from jointpnp_cli.planning.plan import plan_observed
+from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.scene.spec import SceneSpec, load_scene
 from jointpnp_cli.sim.world import World
@@ -45,7 +46,7 @@ def plan_all(scene: SceneSpec, methods: list[str], cfg: Config) -> dict[str, Pic
     with World.build(scene, cfg) as world:
         obs = sense(world, cfg, np.random.default_rng(cfg.seed))
     with torch_threads(cfg.planning.threads):
-        return {m: plan_observed(scene, obs, m, cfg, cfg.seed) for m in methods}
+        return {m: plan_observed(PlanRequest.from_scene(scene), obs, m, cfg, cfg.seed) for m in methods}
 
 
 def target_distance(plan: PickPlacePlan, scene: SceneSpec) -> float:

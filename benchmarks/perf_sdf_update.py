@@ -29,9 +29,12 @@ import numpy as np
 
 from jointpnp_cli.config.compose import compose
 from jointpnp_cli.geometry import Pose, yaw_quat
-from jointpnp_cli.mapping.scene_model import SceneModel, agreement
-from jointpnp_cli.mapping.scene_sdf import observed_scene_sdf
+from jointpnp_cli.mapping.scene_model import agreement
+from jointpnp_cli.mapping.scene_sdf import TablePlane, observed_scene_sdf
 from jointpnp_cli.perception.sense import sense
+from jointpnp_cli.perception.support import table_under
+from jointpnp_cli.planning.plan_scene import scene_model
+from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.sim.world import World
 
@@ -52,7 +55,9 @@ def main() -> None:
     updates, rebuilds, senses, rows = [], [], [], []
     with World.build(scene, cfg) as world:
         obs = sense(world, cfg, rng, pick=scene.task.sequence[0])
-        model = SceneModel.from_observation(scene, obs, cfg)
+        request = PlanRequest.from_scene(scene)
+        model = scene_model(request, obs, cfg)
+        tables = {n: TablePlane.from_spec(table_under(obs.objects[n], request.tables)) for n in scene.task.sequence}
         for k, name in enumerate(scene.task.sequence):
             before = world.object_pose(name)
             xy = point + k * SPACING * np.array([math.cos(angle), math.sin(angle)])
@@ -65,7 +70,7 @@ def main() -> None:
             for rep in range(args.reps):  # move there and back: the model ends where the cup is
                 t0 = time.perf_counter()
                 model.move(name, motion if rep % 2 == 0 else np.linalg.inv(motion))
-                model.surroundings(nxt)
+                model.surroundings(nxt, tables[nxt])
                 times.append(time.perf_counter() - t0)
             model.move(name, motion)
             model.placed.append(name)

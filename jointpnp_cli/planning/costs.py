@@ -26,8 +26,9 @@ from typing import Any
 
 import torch
 
+from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.planning.smooth import softmax, softmin
-from jointpnp_cli.scene.spec import COSTS, SceneSpec
+from jointpnp_cli.scene.spec import COSTS
 
 XY = tuple[float, float]
 
@@ -183,40 +184,36 @@ def likelihood(task: PlacementTask, object_pose_T: torch.Tensor) -> torch.Tensor
     return torch.exp(-task.alpha * task_cost(task, object_pose_T))
 
 
-# ----------------------------------------------------------------------------- from a scene
+# ----------------------------------------------------------------------------- from a request
 
 
-def from_scene(
-    scene: SceneSpec,
+def from_request(
+    request: PlanRequest,
     object_dims: Sequence[float],
     *,
     cluster_xy: Sequence[Sequence[float]] = (),
     support_top: float | None = None,
 ) -> PlacementTask:
-    """The task of ``scene.task`` for an object of ``object_dims`` (dx, dy, dz in m).
+    """The task of ``request.task`` for an object of ``object_dims`` (dx, dy, dz in m).
 
-    pack: ``cluster_xy`` (footprint points of the cluster) when known, else the centres of ``task.cluster``'s
-    objects. stack: ``support_top`` — top z of the current stack (default: the region table's top).
+    pack: ``cluster_xy`` — xy points of the cluster's *sensed* footprint (Eq. 8's L_E, W_E are the extents of the
+    cluster cloud Z_E; :func:`~jointpnp_cli.planning.plan_scene.cluster_footprint`); a request holds no object
+    positions. stack: ``support_top`` — top z of the current stack (default: the region table's top).
     """
-    spec = scene.task
+    spec = request.task
     dims = (float(object_dims[0]), float(object_dims[1]), float(object_dims[2]))
     base: dict[str, Any] = {"kind": spec.cost, "alpha": spec.alpha, "object_dims": dims}
-    try:
-        if spec.cost == "target":
-            if spec.target is None:
-                raise KeyError("task.target")
-            base |= {"target_xy": _xy(spec.target.xy), "target_yaw": spec.target.yaw}
-        elif spec.cost == "inline":
-            line = spec.extra["line"]
-            base |= {"line_point": _xy(line["point"]), "line_angle": float(line["angle"])}
-        elif spec.cost == "stack":
-            top = scene.table(spec.region).top_z if support_top is None else support_top
-            base |= {"support_xy": _xy(spec.extra["stack"]["xy"]), "support_top": float(top)}
-        else:
-            points = cluster_xy or [scene.object(n).xy for n in spec.extra.get("cluster", [])]
-            base |= {"cluster_xy": tuple(_xy(p) for p in points)}
-    except (KeyError, TypeError, IndexError) as exc:
-        raise ValueError(f"scene {scene.name}: a {spec.cost} task lacks {exc}") from None
+    if spec.cost == "target" and spec.target is not None:
+        base |= {"target_xy": _xy(spec.target.xy), "target_yaw": spec.target.yaw}
+    elif spec.cost == "inline" and spec.line is not None:
+        base |= {"line_point": spec.line.point, "line_angle": spec.line.angle}
+    elif spec.cost == "stack" and spec.stack_xy is not None:
+        top = request.region_table.top_z if support_top is None else support_top
+        base |= {"support_xy": spec.stack_xy, "support_top": float(top)}
+    elif spec.cost == "pack":
+        base |= {"cluster_xy": tuple(_xy(p) for p in cluster_xy)}
+    else:
+        raise ValueError(f"scene {request.scene_name}: a {spec.cost} task lacks its geometry")
     return PlacementTask(**base)
 
 

@@ -27,10 +27,10 @@ from jointpnp_cli.planning.methods.base import MethodResult, PlanContext, verdic
 from jointpnp_cli.planning.methods.registry import get_method
 from jointpnp_cli.planning.plan_scene import build_plan_scene
 from jointpnp_cli.planning.problem import grasp_vector
+from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.robot.hand_geometry import make_hand_geometry
 from jointpnp_cli.robot.kinematics import arm_kinematics
-from jointpnp_cli.scene.spec import SceneSpec
 
 # ----------------------------------------------------------------------------- building the problem's scene
 
@@ -51,16 +51,19 @@ def load_model(cfg: Config) -> GraspModel:
 
 
 def plan_observed(
-    scene: SceneSpec, obs: Observation, method: str, cfg: Config, seed: int, times: dict[str, float] | None = None,
-    around: Surroundings | None = None,
+    request: PlanRequest, obs: Observation, method: str, cfg: Config, seed: int,
+    times: dict[str, float] | None = None, around: Surroundings | None = None,
 ) -> PickPlacePlan:  # fmt: skip
-    """Plan a sensed scene with ``method``; ``times`` (world, sense, …) are carried into the plan; ``around``: the
-    pick object's surroundings from a kept scene model (default: built from ``obs``)."""
+    """Plan ``request`` (tables, task, pick name: no object poses) from the observation ``obs`` with ``method``;
+    ``times`` (world, sense, …) are carried into the plan; ``around``: the pick object's surroundings from a kept
+    scene model (default: built from ``obs``)."""
+    if request.pick != obs.pick:
+        raise ValueError(f"the request picks {request.pick!r} but the observation's pick object is {obs.pick!r}")
     times = dict(times or {})
     run = get_method(method)
     rng = np.random.default_rng(seed + cfg.planning.seed_offset)
     start = time.perf_counter()
-    pscene = build_plan_scene(scene, obs, cfg, rng, around)
+    pscene = build_plan_scene(request, obs, cfg, rng, around)
     times["sdf"] = time.perf_counter() - start
     start = time.perf_counter()
     device = torch_device(cfg)
@@ -74,9 +77,10 @@ def plan_observed(
     result = run(ctx)
     times |= {"init": result.init_time_s, "solve": result.solve_time_s}
     times["plan"] = sum(times[k] for k in ("sdf", "grasp_model", "init", "solve"))
-    plan = to_plan(scene, method, seed, ctx, result, times, obs.pick)
+    name = request.scene_name
+    plan = to_plan(name, method, seed, ctx, result, times, obs.pick)
     extra = result.alternatives[: max(cfg.pipeline.motion_retries - 1, 0)] if plan.feasible else ()
-    others = (to_plan(scene, method, seed, ctx, _alternative(ctx, result, x), times, obs.pick) for x in extra)
+    others = (to_plan(name, method, seed, ctx, _alternative(ctx, result, x), times, obs.pick) for x in extra)
     return replace(plan, alternatives=tuple(p for p in others if p.feasible))
 
 
@@ -87,10 +91,10 @@ def _alternative(ctx: PlanContext, result: MethodResult, x: np.ndarray) -> Metho
 
 
 def to_plan(
-    scene: SceneSpec, method: str, seed: int, ctx: PlanContext, res: MethodResult, times: dict[str, float], pick: str
+    scene_name: str, method: str, seed: int, ctx: PlanContext, res: MethodResult, times: dict[str, float], pick: str
 ) -> PickPlacePlan:
     """The :class:`PickPlacePlan` of a method's result (poses by FK; F, G, H at the solution)."""
-    base: dict[str, Any] = {"scene": scene.name, "method": method, "status": res.status, "reason": res.reason,
+    base: dict[str, Any] = {"scene": scene_name, "method": method, "status": res.status, "reason": res.reason,
                             "seed": seed, "pick": pick, "iterations": res.iterations, "n_inits": res.n_inits,
                             "stages": res.stages, "times": times,
                             "object_pick": ctx.scene.object_pose.cpu().numpy()}  # fmt: skip

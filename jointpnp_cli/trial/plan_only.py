@@ -15,6 +15,7 @@ from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.perception.sense import sense
 from jointpnp_cli.planning.methods.registry import get_method
 from jointpnp_cli.planning.plan import plan_observed
+from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.viz.plan import render_plan
@@ -33,7 +34,7 @@ def plan_scene(scene: SceneSpec, method: str, cfg: Config, seed: int | None = No
         start = time.perf_counter()
         obs = sense(world, cfg, np.random.default_rng(seed))
         times["sense"] = time.perf_counter() - start
-        return plan_observed(scene, obs, method, cfg, seed, times), world
+        return plan_observed(PlanRequest.from_scene(scene), obs, method, cfg, seed, times), world
     except BaseException:
         world.close()
         raise

@@ -4,20 +4,32 @@
 the trial's row: success of the whole sequence (every step grasped / placed), per-step counts, the failed step
 and its status, stage and reason, likelihoods averaged over the sequence's length (a step not reached counts 0
 for the achieved one), times and counts summed. :func:`write_strip` puts each step's final picture side by side.
+
+:func:`run_sequence` runs the steps. The planner gets a :class:`~jointpnp_cli.planning.request.PlanRequest` and
+the step's sensing; the kept :class:`~jointpnp_cli.mapping.scene_model.SceneModel` is built from the first sensing
+and follows each placed object by *sensing*: at the next sensing its kept cloud, carried by the step's planned
+motion, is registered to its fresh cloud (ICP, :mod:`jointpnp_cli.mapping.tracking`) and its grid moved by the
+registered motion. The true body motion only scores that registration in the step's ``sdf_check``.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.mapping.scene_model import SceneModel, agreement
+from jointpnp_cli.mapping.scene_model import Agreement, SceneModel, agreement
+from jointpnp_cli.mapping.scene_sdf import TablePlane
+from jointpnp_cli.mapping.tracking import registration_error
+from jointpnp_cli.perception.sense import Observation
+from jointpnp_cli.perception.support import table_under
+from jointpnp_cli.planning.plan_scene import scene_model
+from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.sim.world import World
 from jointpnp_cli.trial.record import FailureStage, Trial, TrialRecord, TrialStatus
@@ -95,12 +107,15 @@ def write_strip(step_files: Sequence[Sequence[Path]], out: Path, name: str = "fi
 
 def run_sequence(
     world: World, scene: SceneSpec, picks: list[str], method: str, cfg: Config, seed: int, out_dir: Path | None,
-    result: Trial,
+    result: Trial, request: PlanRequest | None = None,
 ) -> None:  # fmt: skip
-    """The steps of a sequence task, one per object of ``picks``, until one fails; fills ``result.steps``."""
+    """The steps of a sequence task, one per object of ``picks``, until one fails; fills ``result.steps``. The
+    planner sees ``request`` (default: :meth:`PlanRequest.from_scene` of ``scene``) and the sensed clouds; the
+    kept :class:`SceneModel` follows each placed object by registering it to the next sensing (:func:`_track`)."""
+    request = request or PlanRequest.from_scene(scene, picks[0])
     rng = np.random.default_rng(seed)
     model: SceneModel | None = None
-    moved: tuple[str, float] | None = None  # the last placed object and its model update's seconds
+    moved: _Moved | None = None  # the last placed object, awaiting its registration to the next sensing
     for k, name in enumerate(picks):
         step = Trial(replace(result.record, seed=seed + k), pick=name)
         result.steps.append(step)
@@ -110,21 +125,56 @@ def run_sequence(
         if obs is None:
             break
         if model is None:
-            model = SceneModel.from_observation(scene, obs, cfg)
+            model = scene_model(request, obs, cfg)
         elif moved is not None:
-            result.steps[-2].check = agreement(model, obs, moved[0], cfg, moved[1])
-        around = model.surroundings(name)
-        plan_to_outcome(world, scene, obs, method, cfg, seed + k, step_dir, step, times, around)
+            result.steps[-2].check = _track(world, model, obs, moved, cfg)
+        around = model.surroundings(name, TablePlane.from_spec(table_under(obs.Z_O, request.tables)))
+        plan_to_outcome(world, scene, obs, method, cfg, seed + k, step_dir, step, times, around,
+                        request=request.for_pick(name), placed=tuple(model.placed))  # fmt: skip
         step.record = with_times(step.record, times)
-        if not step.record.place_success or step.execution is None:
+        if not step.record.place_success or step.execution is None or step.plan is None:
             break
-        before = step.execution.start_poses[name].matrix()
-        moved = (name, model.move(name, world.object_pose(name).matrix() @ np.linalg.inv(before)))
+        moved = _Moved.of(name, step, model)
         model.placed.append(name)
-    if moved is not None and model is not None and moved[0] == picks[-1]:
+    if moved is not None and model is not None and moved.name == picks[-1]:
         final = sense_step(world, cfg, rng, picks[-1], None, {})
         if final is not None:
-            result.steps[-1].check = agreement(model, final, moved[0], cfg, moved[1])
+            result.steps[-1].check = _track(world, model, final, moved, cfg)
+    _summarise(world, picks, cfg, out_dir, result)
+
+
+@dataclass(frozen=True)
+class _Moved:
+    """A placed object awaiting registration: its ``name``, the step's ``planned`` world motion of its sensed
+    frame (the tracker's initial guess), its model ``pose_before`` the step and — for the report only, never
+    given to the model — its true body pose at the step's start (``body_before``)."""
+
+    name: str
+    planned: np.ndarray
+    pose_before: np.ndarray
+    body_before: np.ndarray
+
+    @staticmethod
+    def of(name: str, step: Trial, model: SceneModel) -> _Moved:
+        assert step.plan is not None and step.execution is not None
+        plan = step.plan
+        assert plan.object_place is not None and plan.object_pick is not None
+        planned = plan.object_place @ np.linalg.inv(plan.object_pick)
+        return _Moved(name, planned, model.pose(name), step.execution.start_poses[name].matrix())
+
+
+def _track(world: World, model: SceneModel, obs: Observation, moved: _Moved, cfg: Config) -> Agreement:
+    """Register ``moved``'s grid to its cloud in ``obs`` (the model moves by the registered motion), then score
+    it: against the true body motion (reported only) and against a rebuild from ``obs`` (:func:`agreement`)."""
+    reg = model.track(moved.name, moved.planned, obs.objects[moved.name])
+    true_motion = world.object_pose(moved.name).matrix() @ np.linalg.inv(moved.body_before)
+    reg = reg.scored(registration_error(model.clouds[moved.name], model.pose(moved.name),
+                                        true_motion @ moved.pose_before))  # fmt: skip
+    return agreement(model, obs, moved.name, cfg, reg.time_s, reg)
+
+
+def _summarise(world: World, picks: list[str], cfg: Config, out_dir: Path | None, result: Trial) -> None:
+    """The sequence's trial from its steps: the last step's plan, motion and outcome, the row, the files."""
     last = result.steps[-1]
     result.plan, result.motion, result.motion_failures = last.plan, last.motion, last.motion_failures
     result.execution, result.outcome = last.execution, last.outcome

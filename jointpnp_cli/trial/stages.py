@@ -25,6 +25,7 @@ from jointpnp_cli.perception.sense import Observation, sense
 from jointpnp_cli.planning.costs import PlacementTask, likelihood
 from jointpnp_cli.planning.plan import plan_observed
 from jointpnp_cli.planning.plan_scene import placement_task
+from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.sim.world import World
@@ -62,10 +63,14 @@ def sense_step(
 
 def plan_to_outcome(
     world: World, scene: SceneSpec, obs: Observation, method: str, cfg: Config, seed: int, out_dir: Path | None,
-    result: Trial, times: dict[str, float], around: Surroundings | None = None,
+    result: Trial, times: dict[str, float], around: Surroundings | None = None, *,
+    request: PlanRequest | None = None, placed: tuple[str, ...] = (),
 ) -> None:  # fmt: skip
-    """plan → motion (from where the arm is) → execute → judge, filling ``result``."""
-    plan = plan_observed(scene, obs, method, cfg, seed, around=around)
+    """plan → motion (from where the arm is) → execute → judge, filling ``result``. The planner and the motion
+    planner get ``request`` (default: :meth:`PlanRequest.from_scene` of ``scene`` for ``obs.pick``) and ``obs``,
+    never ``scene``: the scene file is the judge's. ``placed``: objects placed before this step (a sequence)."""
+    request = request or PlanRequest.from_scene(scene, obs.pick)
+    plan = plan_observed(request, obs, method, cfg, seed, around=around)
     times |= {k: v for k, v in plan.times.items() if k in PLAN_STAGES}
     result.plan = plan
     result.record = _with_plan(result.record, plan)
@@ -78,7 +83,7 @@ def plan_to_outcome(
         return
     stack = around.stack if around is not None else ()
     with timed(times, "motion"):
-        chosen = _motion(world, scene, obs, plan, cfg, seed, result, stack, around is not None)
+        chosen = _motion(world, request, obs, plan, cfg, seed, result, stack, around is not None)
     if chosen is None:
         worst = result.motion_failures[0] if result.motion_failures else None
         reason = worst.reason if worst else "no_motion"
@@ -89,11 +94,11 @@ def plan_to_outcome(
     if out_dir is not None:
         with timed(times, "render"):
             result.files += render_plan(world, chosen, cfg, out_dir)
-    _execute(world, scene, obs, chosen, cfg, out_dir, result, times, around)
+    _execute(world, scene, request, obs, chosen, cfg, out_dir, result, times, around, placed)
 
 
 def _motion(
-    world: World, scene: SceneSpec, obs: Observation, plan: PickPlacePlan, cfg: Config, seed: int, result: Trial,
+    world: World, request: PlanRequest, obs: Observation, plan: PickPlacePlan, cfg: Config, seed: int, result: Trial,
     stack: tuple[str, ...] = (), sequence: bool = False,
 ) -> PickPlacePlan | None:  # fmt: skip
     """The first of the plan's candidates with a full motion from the arm's configuration (``result.motion``),
@@ -102,7 +107,7 @@ def _motion(
     start, home = world.arm_q(), (cfg.robot.home if sequence else None)
     for k, candidate in enumerate(plan.candidates()[: max(cfg.pipeline.motion_retries, 1)]):
         result.record = replace(result.record, plans_tried=k + 1)
-        motion = plan_pick_place(candidate, scene, obs, start, cfg, seed + k, stack, home)
+        motion = plan_pick_place(candidate, request, obs, start, cfg, seed + k, stack, home)
         if isinstance(motion, PickPlaceMotion):
             result.motion = motion
             return candidate
@@ -111,10 +116,12 @@ def _motion(
 
 
 def _execute(
-    world: World, scene: SceneSpec, obs: Observation, plan: PickPlacePlan, cfg: Config, out_dir: Path | None,
-    result: Trial, times: dict[str, float], around: Surroundings | None = None,
+    world: World, scene: SceneSpec, request: PlanRequest, obs: Observation, plan: PickPlacePlan, cfg: Config,
+    out_dir: Path | None, result: Trial, times: dict[str, float], around: Surroundings | None = None,
+    placed: tuple[str, ...] = (),
 ) -> None:  # fmt: skip
-    """Run the motion in physics and judge it (on a stack: resting on the support, in the planned orientation)."""
+    """Run the motion in physics and judge it against ``scene`` (on a stack: resting on the support, in the
+    planned orientation); G of the achieved pose uses the planner's own task (``request`` and the sensed ``obs``)."""
     assert result.motion is not None
     before = world.object_poses()
     with timed(times, "exec"):
@@ -124,11 +131,15 @@ def _execute(
             result.record = replace(result.record, status=TrialStatus.EXEC_FAILED, failure_stage=FailureStage.EXECUTE,
                                     failure_reason=f"{type(exc).__name__}: {exc}")  # fmt: skip
             return
-    task = placement_task(scene, [float(d) for d in obs.object_frame.dims], around)
+    task = placement_task(request, obs, [float(d) for d in obs.object_frame.dims], around)
     support = around.support.name if around is not None and around.support is not None else ""
     upright = planned_body_pose(plan, before[obs.pick]) if task.kind == "stack" else None
     g = achieved_likelihood(task, obs, before)
-    outcome = judge(world, scene, obs.pick, before, result.execution, cfg, g, support=support or None, upright=upright)
+    outcome = judge(world, scene, obs.pick, before, result.execution, cfg, g, support=support or None,
+                    upright=upright, placed=placed)  # fmt: skip
+    if task.kind == "pack" and plan.object_place is not None:
+        planned = replace(outcome.measures, planned_pack_area_m2=planned_pack_area(task, plan.object_place))
+        outcome = replace(outcome, measures=planned)
     result.outcome = outcome
     picture(world, cfg, out_dir, "final.png", result, times)
     result.record = replace(
@@ -145,6 +156,14 @@ def _execute(
         release_shift_m=result.execution.release_shift,
         target_distance_m=_target_distance(scene, outcome.object_pose),
     )
+
+
+def planned_pack_area(task: PlacementTask, object_place: np.ndarray) -> float:
+    """The x-y box area (m²) the plan achieves for a pack task: its sensed cluster with the placed object's box."""
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * np.asarray(
+        task.object_dims) / 2  # fmt: skip
+    xy = np.vstack([corners @ object_place[:3, :3].T[:, :2] + object_place[:2, 3], np.asarray(task.cluster_xy)])
+    return float(np.prod(xy.max(0) - xy.min(0)))
 
 
 def planned_body_pose(plan: PickPlacePlan, body_before: Pose) -> Pose:

@@ -11,7 +11,8 @@ import pytest
 import torch
 
 from jointpnp_cli.geometry import euler_to_matrix_t
-from jointpnp_cli.planning.costs import PlacementTask, from_scene, likelihood, task_cost
+from jointpnp_cli.planning.costs import PlacementTask, from_request, likelihood, task_cost
+from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.planning.smooth import softmax, softmin
 from jointpnp_cli.planning.solver import FunctionProblem, solve
 from jointpnp_cli.scene.spec import load_scene
@@ -164,23 +165,28 @@ def test_task_validation() -> None:
         PlacementTask("target", object_dims=(0.1, 0.0, 0.1))
 
 
-def test_from_scene_reads_every_task_kind() -> None:
+def test_from_request_reads_every_task_kind() -> None:
+    """A request's task gives the cost's parameters; a pack's cluster comes only from the (sensed) footprint
+    points passed in: the request holds none."""
     dims = (0.07, 0.07, 0.1)
-    inline = from_scene(load_scene(SCENES / "inline/inline_000.yaml"), dims)
+    inline = from_request(PlanRequest.from_scene(load_scene(SCENES / "inline/inline_000.yaml")), dims)
     assert inline.kind == "inline" and inline.line_point == (0.4743, 0.27) and inline.line_angle == 1.6176
     stack_scene = load_scene(SCENES / "stack/stack_000.yaml")
-    stack = from_scene(stack_scene, dims, support_top=0.04)
+    stack = from_request(PlanRequest.from_scene(stack_scene), dims, support_top=0.04)
     assert stack.support_xy == tuple(stack_scene.task.extra["stack"]["xy"]) and stack.support_top == 0.04
-    pack_scene = load_scene(SCENES / "clutter_pack/clutter_pack_000.yaml")
-    pack = from_scene(pack_scene, dims)
-    assert pack.cluster_xy == tuple(pack_scene.object(n).xy for n in pack_scene.task.extra["cluster"])
+    pack_req = PlanRequest.from_scene(load_scene(SCENES / "clutter_pack/clutter_pack_000.yaml"))
+    assert pack_req.task.cluster == ("p1", "p2", "p3", "p4", "p5", "p6")
+    footprint = ((0.5, 0.2), (0.6, 0.2), (0.5, 0.3), (0.6, 0.3))
+    assert from_request(pack_req, dims, cluster_xy=footprint).cluster_xy == footprint
+    with pytest.raises(ValueError, match="cluster_xy"):
+        from_request(pack_req, dims)
     target_scene = load_scene(SCENES / "unreachable_target/unreachable_target_000.yaml")
-    target = from_scene(target_scene, dims)
+    target = from_request(PlanRequest.from_scene(target_scene), dims)
     assert target_scene.task.target is not None
     assert target.target_xy == tuple(target_scene.task.target.xy) and target.alpha == target_scene.task.alpha
     no_line = dataclasses.replace(target_scene, task=dataclasses.replace(target_scene.task, cost="inline"))
-    with pytest.raises(ValueError, match="inline task lacks"):
-        from_scene(no_line, dims)
+    with pytest.raises(ValueError, match=r"inline task lacks task\.line"):
+        PlanRequest.from_scene(no_line)
 
 
 def test_smooth_helpers_bound_the_hard_ones() -> None:

@@ -16,10 +16,13 @@ from jointpnp_cli.bench.runner import trial_seed
 from jointpnp_cli.cli.main import app
 from jointpnp_cli.config.compose import compose
 from jointpnp_cli.geometry import Pose, yaw_quat
-from jointpnp_cli.mapping.scene_model import SceneModel, agreement, box_points, field_values
+from jointpnp_cli.mapping.scene_model import agreement, box_points, field_values
 from jointpnp_cli.mapping.scene_sdf import SceneSDF, TablePlane, build_scene_sdf
+from jointpnp_cli.mapping.tracking import registration_error
 from jointpnp_cli.perception.object_frame import object_frame
 from jointpnp_cli.perception.sense import sense
+from jointpnp_cli.planning.plan_scene import scene_model
+from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.sim.world import World
 from jointpnp_cli.trial.record import TrialRecord
@@ -50,7 +53,7 @@ def test_moved_grid_equals_a_rebuild_of_the_moved_cloud_and_of_a_fresh_sensing()
     voxel = cfg.sdf.resolution
     with World.build(scene, cfg) as world:
         obs = sense(world, cfg, np.random.default_rng(0), pick="cup4")
-        model = SceneModel.from_observation(scene, obs, cfg)
+        model = scene_model(PlanRequest.from_scene(scene), obs, cfg)
         lift = world.object_pose("cup4").position[2]
         motion = _teleport(world, "cup4", Pose(np.array([0.50, 0.30, lift]), yaw_quat(0.7)))
         update_s = model.move("cup4", motion)
@@ -78,7 +81,7 @@ def test_a_block_laid_on_its_side_is_moved_in_se3_and_agrees_with_re_sensing() -
     scene = load_scene(STACK)
     with World.build(scene, cfg) as world:
         obs = sense(world, cfg, np.random.default_rng(0), pick="block5")
-        model = SceneModel.from_observation(scene, obs, cfg)
+        model = scene_model(PlanRequest.from_scene(scene), obs, cfg)
         assert not model.sdf_cfg.clip_at_table
         side = Pose.from_matrix(np.block([[np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]]), np.c_[[0.45, 0.40, 0.025]]],
                                           [np.zeros((1, 3)), np.ones((1, 1))]]))  # fmt: skip
@@ -87,6 +90,33 @@ def test_a_block_laid_on_its_side_is_moved_in_se3_and_agrees_with_re_sensing() -
         fresh = sense(world, cfg, np.random.default_rng(1), pick="block1")
         check = agreement(model, fresh, "block5", cfg)
     assert check.n > 50 and check.median_m <= cfg.sdf.resolution
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize(("scene_file", "name", "pose"), [
+    (INLINE, "cup4", Pose(np.array([0.50, 0.30, 0.0]), yaw_quat(0.7))),
+    (STACK, "block2", Pose(np.array([0.45, 0.40, 0.0]), yaw_quat(-0.4))),
+])  # fmt: skip
+def test_a_moved_object_is_tracked_by_sensing_to_millimetres(scene_file: Path, name: str, pose: Pose) -> None:
+    """The object is carried (teleported upright) to the place table; the tracker starts from a guess 1.5 cm and 5°
+    off (a placement that slipped) and registers the kept cloud to a fresh sensing from the place table's cameras:
+    the model's pose is within 3 mm of the truth (the true pose only scores it)."""
+    cfg = compose([])
+    scene = load_scene(scene_file)
+    with World.build(scene, cfg) as world:
+        obs = sense(world, cfg, np.random.default_rng(0), pick=name)
+        model = scene_model(PlanRequest.from_scene(scene), obs, cfg)
+        before = model.pose(name)
+        lift = world.object_pose(name).position[2]
+        truth = _teleport(world, name, Pose(pose.position + [0.0, 0.0, lift], pose.quat))
+        centre = truth @ before
+        slip = Pose(np.array([0.012, -0.009, 0.0]), yaw_quat(math.radians(5))).matrix()
+        guess = centre @ slip @ np.linalg.inv(centre) @ truth
+        other = next(o.name for o in scene.pick_objects if o.name != name)
+        reg = model.track(name, guess, sense(world, cfg, np.random.default_rng(1), pick=other).objects[name])
+    err_m, _, adds = registration_error(model.clouds[name], model.pose(name), centre)
+    assert reg.registered and reg.fitness > 0.5
+    assert err_m < 0.003 and adds < 0.003 and reg.correction_m > 0.01
 
 
 def test_sequence_record_is_the_whole_sequence_and_counts_steps() -> None:
