@@ -33,6 +33,7 @@ from jointpnp_cli.trial.plan_only import write_plan
 from jointpnp_cli.trial.record import FailureStage, Trial, TrialRecord, TrialStatus
 from jointpnp_cli.viz.plan import render_plan
 from jointpnp_cli.viz.scene import render_scene
+from jointpnp_cli.viz.video import keep_video, recorder_for
 
 PLAN_STAGES = ("sdf", "grasp_model", "init", "solve", "plan")
 
@@ -124,9 +125,10 @@ def _execute(
     planned orientation); G of the achieved pose uses the planner's own task (``request`` and the sensed ``obs``)."""
     assert result.motion is not None
     before = world.object_poses()
+    recorder = recorder_for(cfg) if out_dir is not None else None
     with timed(times, "exec"):
         try:
-            result.execution = execute(world, result.motion, cfg, obs.pick)
+            result.execution = execute(world, result.motion, cfg, obs.pick, recorder.hook if recorder else None)
         except Exception as exc:  # a crashed simulation is a failed trial, not a crashed benchmark
             result.record = replace(result.record, status=TrialStatus.EXEC_FAILED, failure_stage=FailureStage.EXECUTE,
                                     failure_reason=f"{type(exc).__name__}: {exc}")  # fmt: skip
@@ -142,6 +144,9 @@ def _execute(
         outcome = replace(outcome, measures=planned)
     result.outcome = outcome
     picture(world, cfg, out_dir, "final.png", result, times)
+    if recorder is not None and out_dir is not None and keep_video(cfg, outcome.place_success):
+        with timed(times, "render"):
+            result.files += [p for p in [recorder.write(out_dir / "execution.mp4")] if p is not None]
     result.record = replace(
         result.record,
         grasp_success=outcome.grasp_success,

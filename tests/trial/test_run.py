@@ -16,6 +16,7 @@ from jointpnp_cli.planning.methods.registry import METHOD_NAMES
 from jointpnp_cli.scene.spec import load_scene
 from jointpnp_cli.trial.record import COLUMNS
 from jointpnp_cli.trial.run import trial
+from jointpnp_cli.viz.video import read_video
 
 QUICKSTART = Path(__file__).resolve().parents[2] / "scenes" / "examples" / "quickstart.yaml"
 PUDDING = Path(__file__).resolve().parents[1] / "data" / "quickstart_pudding.yaml"
@@ -32,7 +33,8 @@ pytestmark = pytest.mark.sim
 def test_a_box_is_grasped_and_placed(scene: Path, method: str, tmp_path: Path) -> None:
     """The quickstart (`make run`: its tall thin sugar box, joint), and a pudding box in the same scene with every
     method: sensed, planned, moved and released in physics, placed upright near the target."""
-    result = runner.invoke(app, ["plan", str(scene), "--method", method, "--out", str(tmp_path), *SMALL])
+    video = ["--video", "pipeline.video_width=160", "pipeline.video_height=120"] if scene == QUICKSTART else []
+    result = runner.invoke(app, ["plan", str(scene), "--method", method, "--out", str(tmp_path), *video, *SMALL])
     assert result.exit_code == 0, result.output
     outcome = json.loads((tmp_path / "outcome.json").read_text())
     assert outcome["status"] == "ok"
@@ -47,6 +49,9 @@ def test_a_box_is_grasped_and_placed(scene: Path, method: str, tmp_path: Path) -
     for name in (*PICTURES, "plan.json", "config.yaml"):
         assert (tmp_path / name).stat().st_size > 0, name
     assert "place success" in result.output
+    if video:  # the whole execution at 10 frames per simulated second, padded to 16-pixel blocks
+        frames, size = read_video(tmp_path / "execution.mp4")
+        assert size == (128, 160) and abs(frames - 10 * outcome["execution"]["sim_s"]) <= 12
 
 
 def test_no_motion_is_a_typed_failure_after_every_plan_was_tried(tmp_path: Path) -> None:
