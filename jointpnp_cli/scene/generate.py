@@ -42,10 +42,6 @@ PLACE_TABLE = TableSpec("place_table", (0.70, 0.45), (0.80, 0.60))
 TABLES = (PICK_TABLE, PLACE_TABLE)
 PhysicsCheck = Callable[[SceneSpec, Config], list[str]]  # problems of a built scene; empty when valid
 MAX_ATTEMPTS = 50  # layouts drawn per scene before giving up
-# inline: G = exp(−α·d²) with d the cup centre's distance (m) from the line; α = 1/(0.02 m)² makes G = e⁻¹ at the
-# judge's 2 cm line tolerance (0.78 at 1 cm, 0.98 at 3 mm); α = 1 gave 0.99 at 10 cm, and w_place·α·d² ≈ 1e-3
-# at 1 cm let the solver drift off the line for free.
-INLINE_ALPHA = 2500.0  # 1/m²
 
 
 def _ycb(names: str) -> tuple[str, ...]:
@@ -199,7 +195,6 @@ def _inline(rng: np.random.Generator, k: int, seed: int, cfg: Config) -> SceneSp
     task = TaskSpec(
         cost="inline",
         region=PLACE_TABLE.name,
-        alpha=INLINE_ALPHA,
         sequence=tuple(order),
         extra={"line": {"point": list(point), "angle": angle}},
     )
