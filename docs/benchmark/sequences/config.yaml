@@ -173,7 +173,7 @@ grasp:
     eval_poses: 2
     grasps_per_pose: 24
     workers: 2
-    solver_iterations: 100
+    solver_iterations: 150
     pose_attempts: 4
     drop_settle_s: 2.0
     pick_radius:
@@ -206,6 +206,9 @@ grasp:
     shake_amplitude: 0.01
     shake_hz: 3.0
     hold_s: 0.2
+    transport_yaw: 0.8
+    transport_s: 2.0
+    transport_tilt_deg: 10.0
     success_lift: 0.05
     min_finger_contacts: 2
 planning:
@@ -263,9 +266,10 @@ planning:
   threads: 1
 motion:
   planner: RRTConnect
-  time_limit: 5.0
-  constrained_time_limit: 5.0
-  simplify_time: 0.5
+  max_checks: 60000
+  constrained_max_checks: 15000
+  simplify_checks: 3000
+  time_limit: 120.0
   check_resolution: 0.002
   recheck_step: 0.01
   margin: 0.005
@@ -307,3 +311,7 @@ outcome:
   height_tol: 0.02
 pipeline:
   motion_retries: 3
+  video: none
+  video_fps: 10.0
+  video_width: 480
+  video_height: 360
