@@ -30,7 +30,7 @@ def _rows(run: Path) -> list[dict[str, str]]:
 def test_two_trials_through_dask_write_every_file_and_resume_adds_nothing(tmp_path: Path) -> None:
     run = tmp_path / "run"
     args = ["benchmark", "--suite", "unreachable_target", "--method", "joint,sequential", "--n-scenes", "1",
-            "--workers", "2", "--out", str(run), *SMALL]  # fmt: skip
+            "--workers", "2", "--video", "none", "--out", str(run), *SMALL]  # fmt: skip
     result = runner.invoke(app, args)
     assert result.exit_code == 0, result.output
     rows = _rows(run)
@@ -67,7 +67,8 @@ def test_a_folder_of_own_scene_files_is_benchmarked_as_its_suite_and_resumes(tmp
     (folder / "a.yaml").write_text(text.replace("name: quickstart", "name: mine_a"))
     (folder / "b.yaml").write_text(text.replace("name: quickstart", "name: mine_b").replace("yaw: 0.0", "yaw: 0.3", 1))
     run = tmp_path / "run"
-    args = ["benchmark", "--scenes", str(folder), "--method", "joint", "--workers", "2", "--out", str(run), *SMALL]
+    args = ["benchmark", "--scenes", str(folder), "--method", "joint", "--workers", "2", "--video", "none",
+            "--out", str(run), *SMALL]  # fmt: skip
     result = runner.invoke(app, args)
     assert result.exit_code == 0, result.output
     rows = _rows(run)
