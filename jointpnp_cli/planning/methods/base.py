@@ -16,6 +16,7 @@ feasibility verdict (every violation ≤ ``solver.tol``) mean the same for all t
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -138,6 +139,15 @@ def verdict(ctx: PlanContext, x: np.ndarray, reason: str = "") -> tuple[SolveSta
     worst = sorted(rep.violations.items(), key=lambda kv: -kv[1])[:3]
     text = ", ".join(f"{k} {v * 1e3:.1f}e-3" for k, v in worst if v > ctx.cfg.planning.solver.tol)
     return SolveStatus.INFEASIBLE, reason or f"no feasible solution; most violated: {text}", rep
+
+
+NO_GRASP = "no IK-feasible grasp among the MDN samples"
+NO_PLACE = "no reachable collision-free placement for any grasp sample"
+
+
+def no_init(reason: str, start: float) -> MethodResult:
+    """A method that found no initialisation (``reason``), ``start`` its ``perf_counter`` at the beginning."""
+    return failed(SolveStatus.NO_INIT, reason, time.perf_counter() - start)
 
 
 def failed(status: SolveStatus, reason: str, t_init: float, t_solve: float = 0.0, **kw: object) -> MethodResult:

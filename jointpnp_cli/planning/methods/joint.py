@@ -8,18 +8,20 @@ from __future__ import annotations
 import time
 
 from jointpnp_cli.planning.methods.base import (
+    NO_GRASP,
+    NO_PLACE,
     MethodResult,
     PlanContext,
     by_cost,
-    failed,
     finish,
     grasp_pool,
     grasp_samples,
+    no_init,
     pairs,
     place_inits,
 )
 from jointpnp_cli.planning.problem import Stage
-from jointpnp_cli.planning.solver import SolveStatus, solve_ranked
+from jointpnp_cli.planning.solver import solve_ranked
 
 
 def joint(ctx: PlanContext) -> MethodResult:
@@ -27,11 +29,10 @@ def joint(ctx: PlanContext) -> MethodResult:
     start, pl = time.perf_counter(), ctx.cfg.planning
     grasps = grasp_samples(ctx, grasp_pool(pl))
     if not len(grasps):
-        return failed(SolveStatus.NO_INIT, "no IK-feasible grasp among the MDN samples", time.perf_counter() - start)
+        return no_init(NO_GRASP, start)
     xs = pairs(grasps, place_inits(ctx, grasps, pl.place_candidates, per_grasp=1))
     if not len(xs):
-        return failed(SolveStatus.NO_INIT, "no reachable collision-free placement for any grasp sample",
-                       time.perf_counter() - start)  # fmt: skip
+        return no_init(NO_PLACE, start)
     xs = by_cost(ctx, xs)[0][: pl.n_inits]
     t_init = time.perf_counter() - start
     prob = ctx.problem(Stage.JOINT)

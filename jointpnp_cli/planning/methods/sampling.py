@@ -20,19 +20,21 @@ from jointpnp_cli.planning.init import (
     GraspSamples,
 )
 from jointpnp_cli.planning.methods.base import (
+    NO_GRASP,
+    NO_PLACE,
     MethodResult,
     PlanContext,
     TermReport,
     by_cost,
-    failed,
     grasp_samples,
+    no_init,
     pairs,
     place_inits,
     report,
     verdict,
 )
 from jointpnp_cli.planning.problem import N_ARM, Stage
-from jointpnp_cli.planning.solver import SolveStatus, solve
+from jointpnp_cli.planning.solver import solve
 
 
 def sampling(ctx: PlanContext) -> MethodResult:
@@ -40,12 +42,11 @@ def sampling(ctx: PlanContext) -> MethodResult:
     start, pl = time.perf_counter(), ctx.cfg.planning
     grasps = _feasible_first(ctx, grasp_samples(ctx, 3 * pl.sampling_grasps)).take(slice(0, pl.sampling_grasps))
     if not len(grasps):
-        return failed(SolveStatus.NO_INIT, "no IK-feasible grasp among the MDN samples", time.perf_counter() - start)
+        return no_init(NO_GRASP, start)
     per = math.ceil(pl.sampling_n / len(grasps))
     xs = pairs(grasps, place_inits(ctx, grasps, max(pl.place_candidates, 2 * per), per_grasp=per))[: pl.sampling_n]
     if not len(xs):
-        return failed(SolveStatus.NO_INIT, "no reachable collision-free placement for any grasp sample",
-                       time.perf_counter() - start)  # fmt: skip
+        return no_init(NO_PLACE, start)
     ranked, reps = by_cost(ctx, xs, fixed_grasp=True)
     t_init = time.perf_counter() - start
     return _refine_best(ctx, ranked[: pl.sampling_refine], reps[: pl.sampling_refine], t_init, len(xs))

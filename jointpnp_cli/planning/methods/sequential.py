@@ -16,12 +16,14 @@ from jointpnp_cli.planning.init import (
     rank_grasps,
 )
 from jointpnp_cli.planning.methods.base import (
+    NO_GRASP,
     MethodResult,
     PlanContext,
     failed,
     finish,
     grasp_pool,
     grasp_samples,
+    no_init,
     place_inits,
     rank_by_terms,
 )
@@ -34,7 +36,7 @@ def sequential(ctx: PlanContext) -> MethodResult:
     start, pl = time.perf_counter(), ctx.cfg.planning
     grasps = grasp_samples(ctx, grasp_pool(pl))
     if not len(grasps):
-        return failed(SolveStatus.NO_INIT, "no IK-feasible grasp among the MDN samples", time.perf_counter() - start)
+        return no_init(NO_GRASP, start)
     gprob = ctx.problem(Stage.GRASP)
     x0 = rank_by_terms(gprob, torch.cat([grasps.q, grasps.preshape[:, None]], 1).cpu().numpy())[: pl.n_inits]
     t_init = time.perf_counter() - start
