@@ -162,7 +162,7 @@ RANGES: dict[str, Range] = {
     "planning.prior_cell": _pos(M), "planning.prior_height": _pos(M), "planning.prior_separation": _nonneg(M),
     "planning.ik_seeds": COUNT, "planning.sampling_n": COUNT, "planning.sampling_grasps": COUNT,
     "planning.sampling_refine": COUNT, "planning.sampling_trust": _pos(RAD), "planning.seed_offset": SEED,
-    "planning.threads": COUNT0,
+    "planning.threads": COUNT0, "planning.release_samples": COUNT,
     # motion, execution, outcome, pipeline
     "motion.max_checks": COUNT, "motion.constrained_max_checks": COUNT,
     "motion.simplify_checks": Range(0, whole=True), "motion.time_limit": _pos(S),
@@ -207,6 +207,7 @@ UNBOUNDED: dict[str, str] = {
     "sim.physics.gravity": "a signed acceleration along world z (m/s²): negative pulls down, 0 is weightless",
     "planning.object_clearance": "a signed distance (m): negative lets the carried object touch the scene",
     "planning.hand_clearance": "a signed distance (m): negative allows contact at the placement",
+    "planning.release_clearance": "a signed distance (m): negative lets the retracting hand touch the scene",
     "planning.palm_clearance": "a signed distance (m): negative allows the palm into the object",
     "planning.finger_clearance": "a signed distance (m): 0 is touching, negative lets the sweeps enter the object",
     "planning.clutter_clearance": "a signed distance (m): negative allows contact with the clutter",

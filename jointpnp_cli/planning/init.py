@@ -29,12 +29,9 @@ from jointpnp_cli.geometry import euler_to_matrix_t, invert_transform, transform
 from jointpnp_cli.planning.costs import task_cost
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.problem import PlanScene, grasp_vector
-from jointpnp_cli.robot.hand_geometry import HandGeometry, hand_points
-from jointpnp_cli.robot.iiwa7_reflex import ARM_JOINT_Z
+from jointpnp_cli.robot.hand_geometry import HandGeometry, hand_points, wrist_span_violation
 from jointpnp_cli.robot.kinematics import ArmKinematics
 
-SHOULDER = (0.0, 0.0, ARM_JOINT_Z[1])  # joint 2; the wrist centre (joint 6) stays 0.4 … 0.8 m from it
-WRIST_SPAN = (0.4, 0.8)
 LAYER_HEIGHT = 0.1  # m per height layer of the place prior
 LAYER_STEP = 0.02  # m between SDF samples within a layer
 HAND_PAD = 0.4  # m: the occupancy grid extends this far beyond the region (hand and wrist overhang)
@@ -66,9 +63,7 @@ class GraspSamples:
 def wrist_reachable(palm: Tensor, hand: HandGeometry, slack: float = 0.005) -> Tensor:
     """Bool ``(N,)``: the wrist centre (joint 6) of palm poses ``(N, 4, 4)`` lies 0.4 … 0.8 m from the shoulder,
     a necessary condition for IK (the shoulder–elbow–wrist triangle of the iiwa, elbow within ±120°)."""
-    wrist = transform_points_t(palm, hand.sphere_centres[-1:].to(palm))[:, 0]
-    d = (wrist - palm.new_tensor(SHOULDER)).norm(dim=-1)
-    return (d >= WRIST_SPAN[0] + slack) & (d <= WRIST_SPAN[1] - slack)
+    return (wrist_span_violation(palm, hand) <= -slack).all(-1)
 
 
 def _draw(scorer: GraspScorer, scene: PlanScene, n: int, component: int, generator: torch.Generator) -> Tensor:

@@ -16,7 +16,11 @@ Constraints (``constraint_terms``, g ≤ 0, each ``(B, m)``), clearances as a so
 * at place: ``place_region`` (the footprint's corners inside the region), ``place_height`` (centre at the rest
   height … + rest_band over the place table), ``place_upright`` (SE(2): object z within upright_tol of world z),
   ``place_object`` (the carried object's points ≥ object_clearance from the place scene), ``place_hand`` (hand +
-  wrist spheres ≥ hand_clearance), ``place_table``.
+  wrist spheres ≥ hand_clearance), ``place_table``;
+* the release (:class:`ReleasePath`): ``place_retract`` (the open hand — the finger sweeps reach from the grasp
+  closure to flat open — and the wrist spheres, moved back along palm −x at points of the retract, ≥
+  release_clearance from the place scene), ``place_preplace`` (the descent's start, ``preplace`` above the palm at
+  place, has its wrist centre within the arm's reach: a necessary condition for its IK).
 
 Joint limits are the L-BFGS-B bounds. Stages: ``joint`` (all of x), ``grasp`` (x = [q_grasp, preshape]: grasp
 terms only), ``place`` (x = q_place with the grasp fixed: place terms only). Rows of x are independent.
@@ -34,13 +38,21 @@ import numpy as np
 import torch
 from torch import Tensor
 
+from jointpnp_cli.config.schema.motion import MotionConfig
 from jointpnp_cli.config.schema.planning import PlanningConfig
 from jointpnp_cli.geometry import invert_transform, matrix_to_euler_t, transform_points_t
 from jointpnp_cli.mapping.scene_sdf import TablePlane
 from jointpnp_cli.planning.costs import PlacementTask, task_cost
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.smooth import softmin
-from jointpnp_cli.robot.hand_geometry import FINGER_1, PALM, HandGeometry, hand_labels, hand_points
+from jointpnp_cli.robot.hand_geometry import (
+    FINGER_1,
+    PALM,
+    HandGeometry,
+    hand_labels,
+    hand_points,
+    wrist_span_violation,
+)
 from jointpnp_cli.robot.iiwa7_reflex import ARM_LOWER, ARM_UPPER, PRESHAPE_RANGE
 from jointpnp_cli.robot.kinematics import ArmKinematics
 
@@ -81,6 +93,20 @@ class TablesField:
         values = torch.where(inner > 0, outside, inner)
         value = values.amin(0) if temperature is None else softmin(values, temperature, dim=0)
         return value.reshape(points.shape[:-1]), torch.zeros_like(points)
+
+
+@dataclass(frozen=True)
+class ReleasePath:
+    """Where the hand goes around the placement (m): the descent starts ``preplace`` above the palm at place;
+    after opening, the hand retracts ``retract`` back along palm −x, its clearance checked at ``samples`` points."""
+
+    preplace: float
+    retract: float
+    samples: int
+
+    @classmethod
+    def of(cls, motion: MotionConfig, planning: PlanningConfig) -> ReleasePath:
+        return cls(motion.preplace_offset, motion.retract, planning.release_samples)
 
 
 @dataclass(frozen=True, eq=False)
@@ -146,6 +172,7 @@ class PickPlaceProblem:
         stage: Stage = Stage.JOINT,
         fixed_grasp: tuple[np.ndarray, float] | None = None,
         place_bounds: tuple[np.ndarray, np.ndarray] | None = None,
+        release: ReleasePath | None = None,
     ) -> None:
         if stage is Stage.PLACE and fixed_grasp is None:
             raise ValueError("the place stage needs fixed_grasp = (q_grasp (7,), preshape)")
@@ -155,6 +182,7 @@ class PickPlaceProblem:
             None if fixed_grasp is None else scene.object_pose.new_tensor(np.r_[fixed_grasp[0], fixed_grasp[1]])
         )
         self._place_bounds = place_bounds
+        self.release = release or ReleasePath.of(MotionConfig(), cfg)
         self._offsets = self._point_offsets()
         self._tables = TablesField(scene.tables, scene.object_pose)
         self._cache: tuple[Tensor, _State, int] | None = None
@@ -231,6 +259,8 @@ class PickPlaceProblem:
         out |= self._clearances(self._tables, {k: (v, self._offsets["table"]) for k, v in hands.items()})
         if st.object_place is not None:
             out |= self._placement(st.object_place)
+        if st.palm_place is not None:
+            out["place_preplace"] = wrist_span_violation(self._lifted(st.palm_place), self.hand)
         if sc.env_field is not None:
             env: dict[str, tuple[Tensor | None, Tensor | float]] = {}
             if sc.clutter_at_pick:
@@ -239,11 +269,29 @@ class PickPlaceProblem:
                 obj = transform_points_t(st.object_place, sc.object_points)
                 env["place_object"] = (obj, self.cfg.object_clearance)
                 env["place_hand"] = (at_place, self._offsets["hand"])
+            if st.palm_place is not None:
+                env["place_retract"] = self._retract(st.palm_place, st.hand)
             out |= self._clearances(sc.env_field, env)
         return out
 
     def equality_terms(self, x: Tensor) -> Terms:
         return {}
+
+    def _lifted(self, palm: Tensor) -> Tensor:
+        """The palm poses ``(B, 4, 4)`` raised by the release path's ``preplace`` (the descent's start)."""
+        up = torch.zeros_like(palm)
+        up[:, 2, 3] = self.release.preplace
+        return palm + up
+
+    def _retract(self, palm: Tensor, hand: Tensor) -> tuple[Tensor, Tensor]:
+        """The hand points ``(B, S·N, 3)`` (world) at ``S`` points of the retract back along palm −x, and their
+        offsets (radius + release_clearance)."""
+        rel = self.release
+        steps = torch.linspace(rel.retract / rel.samples, rel.retract, rel.samples, dtype=hand.dtype,
+                               device=hand.device)  # fmt: skip
+        back = hand[:, None] - steps[None, :, None, None] * hand.new_tensor([1.0, 0.0, 0.0])
+        points = transform_points_t(palm, back.reshape(len(hand), -1, 3))
+        return points, self._offsets["release"].repeat(rel.samples)
 
     def _point_offsets(self) -> dict[str, Tensor]:
         """Per hand point (palm, fingers, then wrist spheres) the amount ``r + margin`` each clearance needs."""
@@ -256,7 +304,7 @@ class PickPlaceProblem:
         table = torch.where(shell, radii + cfg.table_clearance, radii + cfg.finger_table_clearance)
         return {"shell": shell, "fingers": fingers, "palm": radii + cfg.palm_clearance, "table": table,
                 "finger": radii + cfg.finger_clearance, "clutter": radii + cfg.clutter_clearance,
-                "hand": radii + cfg.hand_clearance}  # fmt: skip
+                "hand": radii + cfg.hand_clearance, "release": radii + cfg.release_clearance}  # fmt: skip
 
     def _clearances(self, field: Field, parts: dict[str, tuple[Tensor | None, Tensor | float]]) -> Terms:
         """One query of ``field`` for several point sets ``name: (points (B, N_k, 3) or None, offset (N_k,) or a

@@ -294,3 +294,12 @@ def grasp_cloud(
     labels = torch.cat((torch.full((m,), OBJECT, device=pts.device), hand_labels(geom).to(pts.device),
                         torch.full((k,), SPHERE, device=pts.device)))  # fmt: skip
     return GraspCloud(torch.cat((pts, centres), dim=-2), radii, labels)
+
+
+def wrist_span_violation(palm: torch.Tensor, geom: HandGeometry) -> torch.Tensor:
+    """``(N, 2)`` (m), ≤ 0 where the wrist centre (joint 6, the last wrist sphere) of palm poses ``(N, 4, 4)``
+    lies within ``robot.WRIST_SPAN`` of the shoulder: a necessary condition for IK, differentiable."""
+    wrist = transform_points_t(palm, geom.sphere_centres[-1:].to(palm))[:, 0]
+    d = (wrist - palm.new_tensor(robot.SHOULDER)).norm(dim=-1)
+    return torch.stack([robot.WRIST_SPAN[0] - d, d - robot.WRIST_SPAN[1]], dim=-1)
+

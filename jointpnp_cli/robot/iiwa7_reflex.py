@@ -44,6 +44,8 @@ ARM_VELOCITY_LIMITS: tuple[float, ...] = tuple(math.radians(d) for d in (98, 98,
 ARM_TORQUE_LIMITS: tuple[float, ...] = (176.0, 176.0, 110.0, 110.0, 110.0, 40.0, 40.0)  # N·m
 
 ARM_JOINT_Z: tuple[float, ...] = (0.15, 0.34, 0.55, 0.74, 0.95, 1.14, 1.221)  # world z at q = 0
+SHOULDER = (0.0, 0.0, ARM_JOINT_Z[1])  # joint 2; the wrist centre (joint 6) stays 0.4 … 0.8 m from it
+WRIST_SPAN = (0.4, 0.8)  # m: the shoulder–elbow–wrist triangle of the iiwa, elbow within ±120°
 FLANGE_Z = 1.266
 ARM_JOINT_AXES: tuple[Vec3, ...] = (
     (0, 0, 1),

@@ -1,5 +1,6 @@
 """`pnp benchmark` end to end with the REAL trial pipeline (shipped checkpoint, OMPL, physics) through a Dask
-LocalCluster of 2 processes: every file of DESIGN §7 is written, and a resume adds no row twice."""
+LocalCluster of 2 processes: every file of DESIGN §7 is written, a resume adds no row twice and a replay reproduces
+a row. (Paired seeds across methods and generated scenes are tested with a fake trial in test_runner.)"""
 
 from __future__ import annotations
 
@@ -27,40 +28,10 @@ def _rows(run: Path) -> list[dict[str, str]]:
         return list(csv.DictReader(f))
 
 
-def test_two_trials_through_dask_write_every_file_and_resume_adds_nothing(tmp_path: Path) -> None:
-    run = tmp_path / "run"
-    args = ["benchmark", "--suite", "unreachable_target", "--method", "joint,sequential", "--n-scenes", "1",
-            "--workers", "2", "--video", "none", "--out", str(run), *SMALL]  # fmt: skip
-    result = runner.invoke(app, args)
-    assert result.exit_code == 0, result.output
-    rows = _rows(run)
-    assert sorted(r["method"] for r in rows) == ["joint", "sequential"]
-    assert {r["scene"] for r in rows} == {"unreachable_target_000"} and len({r["seed"] for r in rows}) == 1
-    assert set(COLUMNS) <= set(rows[0])
-    assert all(r["status"] in ("ok", "plan_failed", "motion_failed", "exec_failed") for r in rows)
-    for name in RUN_FILES:
-        assert (run / name).stat().st_size > 0, name
-    for name in PLOTS:
-        assert (run / "plots" / name).stat().st_size > 0, name
-    for r in rows:
-        trial = run / "trials" / f"{r['scene']}__{r['method']}__{r['repeat']}"
-        outcome = json.loads((trial / "outcome.json").read_text())
-        assert outcome["status"] == r["status"] and (trial / "plan.json").exists()
-    manifest = json.loads((run / "manifest.json").read_text())
-    assert "git_commit" in json.dumps(manifest)
-
-    again = runner.invoke(app, ["benchmark", "--resume", str(run), "--workers", "2"])
-    assert again.exit_code == 0, again.output
-    assert _rows(run) == rows
-
-    # one trial of the fresh run re-run from its own files reproduces its row (every non-time column)
-    replayed = runner.invoke(app, ["replay", str(run), "unreachable_target_000", "joint"])
-    assert replayed.exit_code == 0 and "reproduced" in replayed.output, replayed.output
-
-
-def test_a_folder_of_own_scene_files_is_benchmarked_as_its_suite_and_resumes(tmp_path: Path) -> None:
+def test_a_folder_of_scene_files_through_dask_writes_every_file_resumes_and_replays(tmp_path: Path) -> None:
     """`--scenes FOLDER`: two scene files of suite "mine" (the quickstart, and the quickstart with its box turned),
-    the real pipeline, one method: 2 rows in suite "mine"; a resume adds nothing."""
+    the real pipeline, one method: 2 rows in suite "mine" and every file of the run; a resume adds nothing; one
+    trial re-run from the run's own files reproduces its row (every non-time column)."""
     folder = tmp_path / "scenes"
     folder.mkdir()
     text = QUICKSTART.read_text().replace("suite: examples", "suite: mine")
@@ -73,7 +44,22 @@ def test_a_folder_of_own_scene_files_is_benchmarked_as_its_suite_and_resumes(tmp
     assert result.exit_code == 0, result.output
     rows = _rows(run)
     assert sorted((r["suite"], r["scene"]) for r in rows) == [("mine", "mine_a"), ("mine", "mine_b")]
-    assert (run / "scenes" / "mine" / "mine_a.yaml").exists() and (run / "report.html").exists()
+    assert set(COLUMNS) <= set(rows[0])
+    assert all(r["status"] in ("ok", "plan_failed", "motion_failed", "exec_failed") for r in rows)
+    assert (run / "scenes" / "mine" / "mine_a.yaml").exists()
+    for name in (*RUN_FILES, "report.html"):
+        assert (run / name).stat().st_size > 0, name
+    for name in PLOTS:
+        assert (run / "plots" / name).stat().st_size > 0, name
+    for r in rows:
+        trial = run / "trials" / f"{r['scene']}__{r['method']}__{r['repeat']}"
+        outcome = json.loads((trial / "outcome.json").read_text())
+        assert outcome["status"] == r["status"] and (trial / "plan.json").exists()
+    assert "git_commit" in json.dumps(json.loads((run / "manifest.json").read_text()))
+
     again = runner.invoke(app, ["benchmark", "--resume", str(run), "--workers", "2"])
     assert again.exit_code == 0, again.output
     assert _rows(run) == rows
+
+    replayed = runner.invoke(app, ["replay", str(run), "mine_a", "joint"])
+    assert replayed.exit_code == 0 and "reproduced" in replayed.output, replayed.output

@@ -80,8 +80,9 @@ def test_benchmark_worker_and_pnp_plan_give_the_same_trial(make: Any, tmp_path: 
 @pytest.mark.sim
 @pytest.mark.slow
 def test_a_slowed_motion_planner_plans_the_same_motions(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
-    """Every validity check of the motion planner 0.2 ms slower (a busy machine): the same record, step by step."""
-    scene, cfg = two_cups(), compose(SMALL)
+    """Every validity check of the motion planner 0.2 ms slower (a busy machine): the same record and the same
+    motions (the quickstart: the planner's budgets are per motion query, so one step shows it)."""
+    scene, cfg = load_scene(QUICKSTART), compose(SMALL)
     plain = trial(scene, "joint", cfg, 7)
     valid = MotionChecker.valid
 
@@ -91,7 +92,7 @@ def test_a_slowed_motion_planner_plans_the_same_motions(monkeypatch: pytest.Monk
 
     monkeypatch.setattr(MotionChecker, "valid", slow)
     slowed = trial(scene, "joint", cfg, 7)
-    assert len(plain.steps) == len(slowed.steps) == 2
+    assert plain.motion is not None and len(plain.steps) == len(slowed.steps)
     for a, b in zip([plain, *plain.steps], [slowed, *slowed.steps], strict=True):
         assert same(asdict(a.record), asdict(b.record)) == []
         assert (a.motion is None) == (b.motion is None)

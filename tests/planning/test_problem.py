@@ -4,6 +4,7 @@ rigid-grasp coupling, the grasp vector's Euler convention, the wrapped MDN prior
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -13,6 +14,7 @@ from planning_synthetic import (
     F64,
     PICK_TABLE,
     PLACE_TABLE,
+    SphereField,
     make_hand,
     make_scene,
     make_scorer,
@@ -27,11 +29,13 @@ from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.planning.problem import (
     N_X,
     PickPlaceProblem,
+    ReleasePath,
     Stage,
     TablesField,
     grasp_vector,
     object_at_place,
 )
+from jointpnp_cli.robot.hand_geometry import hand_points
 from jointpnp_cli.robot.kinematics import ArmKinematics
 
 
@@ -82,7 +86,8 @@ def test_every_constraint_gradient_matches_finite_differences(kin: ArmKinematics
     prob = problem(kin)
     names = set(prob.constraint_terms(x0.clone()))
     expected = {"grasp_palm", "grasp_fingers", "grasp_table", "grasp_clutter", "place_region", "place_height",
-                "place_upright", "place_object", "place_hand", "place_table"}  # fmt: skip
+                "place_upright", "place_object", "place_hand", "place_table", "place_retract",
+                "place_preplace"}  # fmt: skip
     assert names == expected
     assert set(_check_terms(prob, x0, "constraints")) == expected  # every term reaches x
 
@@ -223,3 +228,42 @@ def test_tables_field_equals_the_table_planes() -> None:
     exact = torch.minimum(PICK_TABLE.signed_distance(pts)[0], PLACE_TABLE.signed_distance(pts)[0])
     assert torch.allclose(field.query(pts)[0], exact, atol=1e-12)
     assert bool((field.query(pts, 0.003)[0] <= exact + 1e-12).all())  # the soft-min is conservative
+
+
+def _retract_scene(kin: ArmKinematics, x: torch.Tensor, lateral: float) -> tuple[PickPlaceProblem, torch.Tensor]:
+    """A 1 cm ball 6 cm behind the open hand's outermost finger point at place (palm frame), pushed ``lateral`` m
+    farther out from the palm axis: the problem of that scene and its constraint terms at ``x (1, 15)``."""
+    hand = make_hand()
+    points = hand_points(x[0, 14], hand)
+    tip = points[(points[:, 1:].norm(dim=-1)).argmax()]
+    out = tip[1:] / tip[1:].norm()
+    ball = torch.cat([tip[:1] - 0.06, tip[1:] + lateral * out])
+    palm_place = kin.fk(x[:, :7])[0]
+    centre = (palm_place[:3, :3] @ ball + palm_place[:3, 3]).tolist()
+    scene = replace(make_scene(clutter=False), env_field=SphereField(((*centre, 0.01),)))
+    prob = PickPlaceProblem(scene, make_scorer(), kin, hand, planning_config(), Stage.JOINT)
+    return prob, x
+
+
+def test_the_retract_of_the_open_hand_must_clear_a_neighbour(kin: ArmKinematics, x0: torch.Tensor) -> None:
+    """A neighbour just behind the open fingers: the hand at place clears it (place_hand), its retract back along
+    palm −x does not (place_retract > 0); the same neighbour 5 cm farther out leaves room (place_retract ≤ 0)."""
+    blocked, x = _retract_scene(kin, x0[:1], 0.0)
+    terms = blocked.constraint_terms(x.clone())
+    assert terms["place_hand"].max() <= 0 < terms["place_retract"].max()
+    room, x = _retract_scene(kin, x0[:1], 0.05)
+    assert room.constraint_terms(x.clone())["place_retract"].max() <= 0
+    xg = x.clone().requires_grad_(True)
+    assert torch.autograd.gradcheck(lambda v: blocked.constraint_terms(v.clone())["place_retract"], (xg,),
+                                    eps=1e-6, atol=1e-6, rtol=1e-4)  # fmt: skip
+
+
+def test_the_descent_must_start_within_reach(kin: ArmKinematics, x0: torch.Tensor) -> None:
+    """place_preplace is the wrist-span test of the palm raised by ``preplace``: within reach for the test's
+    placements at 10 cm, out of reach when the descent would start 1 m above them."""
+    cfg = planning_config()
+    for height, feasible in ((0.10, True), (1.0, False)):
+        release = ReleasePath(preplace=height, retract=0.1, samples=2)
+        prob = PickPlaceProblem(make_scene(), make_scorer(), kin, make_hand(), cfg, Stage.JOINT, release=release)
+        g = prob.constraint_terms(x0.clone())["place_preplace"]
+        assert bool((g <= 0).all()) is feasible, (height, g)

@@ -49,6 +49,8 @@ class PlanningConfig:
     w_joint_reg: float = 0.0  # ‖q_place − q_grasp‖² (rad²); the authors' regulariser is off too
     object_clearance: float = 0.015  # carried object vs the place scene
     hand_clearance: float = 0.025  # hand + wrist spheres at place vs the place scene
+    release_clearance: float = 0.01  # the open hand along its retract (motion.retract back along palm −x) vs it
+    release_samples: int = 2  # points of the retract where that clearance is checked
     palm_clearance: float = 0.02  # palm shell + wrist spheres at grasp vs the pick object
     finger_clearance: float = 0.0  # finger sweeps at grasp vs the pick object (not inside it)
     clutter_clearance: float = 0.01  # hand at grasp vs other objects near the pick object (when there are any)

@@ -35,7 +35,7 @@ from jointpnp_cli.planning.init import (
     sample_grasps,
 )
 from jointpnp_cli.planning.init_stack import stack_candidates
-from jointpnp_cli.planning.problem import N_ARM, PickPlaceProblem, PlanScene, Stage
+from jointpnp_cli.planning.problem import N_ARM, PickPlaceProblem, PlanScene, ReleasePath, Stage
 from jointpnp_cli.planning.solver import SolveResult, SolveStatus
 from jointpnp_cli.robot.hand_geometry import HandGeometry
 from jointpnp_cli.robot.kinematics import ArmKinematics
@@ -63,8 +63,10 @@ class PlanContext:
         place_bounds: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> PickPlaceProblem:
         """The problem of ``stage`` (place: with ``fixed_grasp`` = (q_grasp, preshape), optional bounds)."""
-        pl = self.cfg.planning
-        return PickPlaceProblem(self.scene, self.scorer, self.kin, self.hand, pl, stage, fixed_grasp, place_bounds)
+        pl, release = self.cfg.planning, ReleasePath.of(self.cfg.motion, self.cfg.planning)
+        return PickPlaceProblem(
+            self.scene, self.scorer, self.kin, self.hand, pl, stage, fixed_grasp, place_bounds, release
+        )
 
 
 @dataclass(frozen=True)
