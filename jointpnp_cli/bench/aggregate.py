@@ -233,6 +233,15 @@ def failure_counts(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> Coun
     return Counter((r.suite, r.method, *_why(r)) for r in records if not r.place_success)
 
 
+def failure_examples(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> dict[tuple[str, ...], TrialRecord]:
+    """The first trial of each key of :func:`failure_counts` (the one its report row says how to re-run)."""
+    out: dict[tuple[str, ...], TrialRecord] = {}
+    for r in records:
+        if not r.place_success:
+            out.setdefault((r.suite, r.method, *_why(r)), r)
+    return out
+
+
 def step_failure_counts(
     records: tuple[TrialRecord, ...] | list[TrialRecord],
 ) -> Counter[tuple[str, str, int, str, str, str]]:

@@ -8,10 +8,18 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from jointpnp_cli.bench.aggregate import MethodSummary, PairedRow, StepSummary, ordered, sequence_suites
+from jointpnp_cli.bench.aggregate import (
+    MethodSummary,
+    PairedRow,
+    StepSummary,
+    failure_examples,
+    ordered,
+    sequence_suites,
+)
 from jointpnp_cli.bench.paper import PAPER, PaperMethod, PaperSuite
 from jointpnp_cli.bench.stats import Spread, wilson_interval
 from jointpnp_cli.bench.trials_csv import TrialTable
+from jointpnp_cli.trial.record import TrialRecord
 
 NO = "—"
 
@@ -177,15 +185,25 @@ def _paired(paired: list[PairedRow]) -> list[str]:
     return ["### Paired tests", "", intro, "", *table(header, rows), ""]
 
 
-def _failures(suite: str, failures: Counter[tuple[str, str, str, str, str]]) -> list[str]:
+def _failures(
+    run_dir: Path,
+    suite: str,
+    failures: Counter[tuple[str, str, str, str, str]],
+    examples: dict[tuple[str, ...], TrialRecord],
+) -> list[str]:
     mine = {k: n for k, n in failures.items() if k[0] == suite}
     rank = {m: i for i, m in enumerate(ordered([k[1] for k in mine]))}
     keys = sorted(mine, key=lambda k: (rank[k[1]], -mine[k], k[2:]))
-    rows = [[m, st, stage, reason, str(mine[(s, m, st, stage, reason)])] for s, m, st, stage, reason in keys]
+    rows = [[*k[1:], str(mine[k]), replay_command(run_dir, examples[k])] for k in keys]
     if not rows:
         return []
-    header = ["method", "status", "stage", "reason", "count"]
+    header = ["method", "status", "stage", "reason", "count", "re-run the first"]
     return ["### Failures (trials without a successful placement)", "", *table(header, rows), ""]
+
+
+def replay_command(run_dir: Path, record: TrialRecord) -> str:
+    """The command that re-runs ``record``'s trial from the run's own files (scene copy, config, seed)."""
+    return f"`pnp replay {run_dir} {record.scene} {record.method} {record.repeat}`"
 
 
 def summary_markdown(
@@ -209,7 +227,8 @@ def summary_markdown(
         if suite in sequences:
             lines += _per_step(mine) + _step_failures(suite, step_failures)
         lines += _times(mine, paper)
-        lines += _paired([p for p in paired if p.suite == suite]) + _failures(suite, failures)
+        lines += _paired([p for p in paired if p.suite == suite])
+        lines += _failures(run_dir, suite, failures, failure_examples(records.records))
         if paper:
             lines += [f"Paper: {paper.n} executions per method; {paper.source}. {paper.remarks}", ""]
     figures = ["success", "likelihood", "runtime", "executions"]

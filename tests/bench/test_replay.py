@@ -4,6 +4,8 @@ whether it reproduced the row; a tampered row is not reproduced; a trial the run
 from __future__ import annotations
 
 import csv
+import re
+import shlex
 from pathlib import Path
 
 import pytest
@@ -64,3 +66,16 @@ def test_a_row_that_the_trial_does_not_give_is_not_reproduced(run: Path, tmp_pat
 def test_a_trial_the_run_does_not_have_is_exit_2(run: Path, args: list[str], field: str) -> None:
     result = runner.invoke(app, ["replay", str(run), *args])
     assert result.exit_code == 2 and field in result.output and "Traceback" not in result.output
+
+
+def test_every_rerun_command_of_summary_md_reproduces_a_failed_row(run: Path) -> None:
+    """The failure table of ``summary.md`` prints one `pnp replay` command per (method, reason); each names a
+    failed row of the run, and running it reproduces that row."""
+    commands = re.findall(r"`pnp (replay [^`]+)`", (run / "summary.md").read_text())
+    failed = {(r["scene"], r["method"], r["repeat"]) for r in _rows(run / "trials.csv") if r["place_success"] != "True"}
+    assert commands and len(commands) <= len(failed)
+    for command in commands:
+        args = shlex.split(command)
+        assert args[1] == str(run) and tuple(args[2:]) in failed, command
+        result = runner.invoke(app, args)
+        assert result.exit_code == 0 and "reproduced" in result.output, result.output
