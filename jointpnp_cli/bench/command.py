@@ -161,7 +161,8 @@ def new_run(args: BenchmarkArgs, console: Console) -> Run:
     if args.scenes:
         chosen = {suite: [(s, "user") for s in items] for suite, items in user_suites(args.scenes).items()}
     else:
-        chosen = {suite: suite_scenes(suite, spec.n_scenes, cfg) for suite in spec.suites}
+        with console.status("scenes: the committed ones, and the rest generated from the suite seed"):
+            chosen = {suite: suite_scenes(suite, spec.n_scenes, cfg) for suite in spec.suites}
     run_dir.mkdir(parents=True, exist_ok=True)
     (run_dir / CONFIG).write_text(to_yaml(cfg), encoding="utf-8")
     entries = save_run_scenes(run_dir, chosen)

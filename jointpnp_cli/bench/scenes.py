@@ -30,12 +30,14 @@ def committed_scene(suite: str, k: int, seed: int, root: Path | None = None) -> 
 
 
 def suite_scenes(suite: str, n: int | None, cfg: Config, root: Path | None = None) -> list[tuple[SceneSpec, str]]:
-    """Scenes 0 … n−1 of ``suite`` (``n`` None: the suite's ``n_scenes``), each with ``committed``/``generated``."""
+    """Scenes 0 … n−1 of ``suite`` (``n`` None: ``scenes.benchmark_scenes`` for a paper suite, else the suite's
+    ``n_scenes``), each with ``committed``/``generated``."""
     from jointpnp_cli.scene.generate import SUITES, generate_scene
 
     if suite not in SUITES:
         raise InputError.single("--suite", "suite", "one of " + ", ".join(SUITES), suite)
-    count = getattr(cfg.scenes, suite).n_scenes if n is None else n
+    default = cfg.scenes.benchmark_scenes if suite in PAPER_SUITES else getattr(cfg.scenes, suite).n_scenes
+    count = default if n is None else n
     out: list[tuple[SceneSpec, str]] = []
     for k in range(count):
         scene = committed_scene(suite, k, cfg.scenes.seed, root)

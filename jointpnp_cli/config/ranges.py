@@ -109,7 +109,7 @@ RANGES: dict[str, Range] = {
     "sdf.resolution": _pos(M), "sdf.truncation": _pos(M), "sdf.padding": _nonneg(M),
     "sdf.close_voxels": COUNT0,
     # scenes
-    "scenes.seed": SEED,
+    "scenes.seed": SEED, "scenes.benchmark_scenes": COUNT,
     "scenes.unreachable_target.n_scenes": COUNT, "scenes.clutter_pack.n_scenes": COUNT,
     "scenes.inline.n_scenes": COUNT, "scenes.inline.n_objects": COUNT,
     "scenes.stack.n_scenes": COUNT, "scenes.stack.n_objects": COUNT,

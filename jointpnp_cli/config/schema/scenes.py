@@ -32,6 +32,7 @@ class SequenceSuite:
 @dataclass
 class ScenesConfig:
     seed: int = 2024
+    benchmark_scenes: int = 100  # per paper suite in `pnp benchmark` without --n-scenes (beyond n_scenes: generated)
     unreachable_target: UnreachableTargetSuite = field(default_factory=UnreachableTargetSuite)
     clutter_pack: ClutterPackSuite = field(default_factory=ClutterPackSuite)
     inline: SequenceSuite = field(default_factory=lambda: SequenceSuite(n_scenes=5, n_objects=4))
