@@ -184,6 +184,47 @@ def summarize(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> list[Meth
     return [summarize_method(s, m, rows, lengths) for s, ms in groups.items() for m, rows in ms.items()]
 
 
+QUIET_RELEASE_M_S = 0.05  # a release is quiet when the placed object's peak speed stays under this (issue 14)
+RELEASE_FAILURES = frozenset(
+    {("place", "fell_over"), ("place", "knocked_over_clutter"), ("descend", "dropped_in_descent")}
+)
+
+
+@dataclass(frozen=True)
+class ReleaseSummary:
+    """How one suite × method's releases went: ``touched`` trials reached touchdown (their release columns are
+    set), ``quiet`` of them kept the object's peak speed ≤ :data:`QUIET_RELEASE_M_S`; spreads of the peak speed
+    (m/s) and the shift (m) from touchdown to the end of settling; ``failures``: trials lost to the release
+    (:data:`RELEASE_FAILURES`) out of ``n``."""
+
+    suite: str
+    method: str
+    n: int
+    touched: int
+    quiet: int
+    peak: Spread
+    shift: Spread
+    failures: int
+
+
+def summarize_release(suite: str, method: str, rows: list[TrialRecord]) -> ReleaseSummary:
+    peaks = [r.release_peak_speed_m_s for r in rows if math.isfinite(r.release_peak_speed_m_s)]
+    return ReleaseSummary(
+        suite=suite,
+        method=method,
+        n=len(rows),
+        touched=len(peaks),
+        quiet=sum(p <= QUIET_RELEASE_M_S for p in peaks),
+        peak=spread(peaks),
+        shift=spread(r.release_shift_m for r in rows),
+        failures=sum((r.failure_stage.value, r.failure_reason) in RELEASE_FAILURES for r in rows),
+    )
+
+
+def release_summaries(records: tuple[TrialRecord, ...] | list[TrialRecord]) -> list[ReleaseSummary]:
+    return [summarize_release(s, m, rows) for s, ms in by_suite_method(records).items() for m, rows in ms.items()]
+
+
 def sequence_suites(summaries: Iterable[MethodSummary]) -> list[str]:
     """The suites (in order) with a trial of more than one step."""
     return list(dict.fromkeys(s.suite for s in summaries if s.steps.longest > 1))

@@ -9,11 +9,15 @@ from pathlib import Path
 from typing import Any
 
 from jointpnp_cli.bench.aggregate import (
+    QUIET_RELEASE_M_S,
+    RELEASE_FAILURES,
     MethodSummary,
     PairedRow,
+    ReleaseSummary,
     StepSummary,
     failure_examples,
     ordered,
+    release_summaries,
     sequence_suites,
 )
 from jointpnp_cli.bench.paper import PAPER, PaperMethod, PaperSuite
@@ -123,6 +127,26 @@ def _times(summaries: list[MethodSummary], paper: PaperSuite | None) -> list[str
     return ["### Run time (s)", "", *table(header, rows), ""]
 
 
+def _release(summaries: list[ReleaseSummary]) -> list[str]:
+    rows = [
+        [
+            r.method,
+            f"{r.touched}/{r.n}",
+            rate(r.quiet, r.touched),
+            f"{r.peak.median:.3f}" if r.peak.n else NO,
+            f"{1000 * r.shift.median:.1f}" if r.shift.n else NO,
+            rate(r.failures, r.n),
+        ]
+        for r in summaries
+    ]
+    header = ["method", "reached touchdown", f"quiet (peak ≤ {QUIET_RELEASE_M_S} m/s)", "peak speed median (m/s)",
+              "shift median (mm)", "lost to the release"]  # fmt: skip
+    note = ("Peak speed and shift of the placed object from touchdown to the end of settling "
+            "(`release_peak_speed_m_s`, `release_shift_m`); lost to the release: "
+            + ", ".join(f"`{r}` at {st}" for st, r in sorted(RELEASE_FAILURES)) + ".")  # fmt: skip
+    return ["### Release", "", *table(header, rows), "", note, ""]
+
+
 def stopped(steps: StepSummary) -> str:
     """``stopped at step 1: 2, step 3: 1, completed: 5``."""
     at = ", ".join(f"step {k}: {n}" for k, n in steps.stopped_at().items())
@@ -218,6 +242,7 @@ def summary_markdown(
     """The whole ``summary.md``; ``step_failures`` (:func:`~jointpnp_cli.bench.report.step_failure_counts`) feeds
     the per-step failures of the sequence suites."""
     lines = _header(run_dir, records, manifest)
+    releases = release_summaries(records.records)
     sequences = sequence_suites(summaries)
     for suite in dict.fromkeys(s.suite for s in summaries):
         mine = [s for s in summaries if s.suite == suite]
@@ -226,7 +251,7 @@ def summary_markdown(
         lines += _success(mine, paper)
         if suite in sequences:
             lines += _per_step(mine) + _step_failures(suite, step_failures)
-        lines += _times(mine, paper)
+        lines += _times(mine, paper) + _release([r for r in releases if r.suite == suite])
         lines += _paired([p for p in paired if p.suite == suite])
         lines += _failures(run_dir, suite, failures, failure_examples(records.records))
         if paper:

@@ -124,6 +124,7 @@ def test_summary_md_sets_ours_beside_the_papers(run_dir: Path) -> None:
     assert "| sequential | timeout | runner | exceeded_900s | 1 |" in md
     assert "| sampling | plan_failed | plan | infeasible | 6 |" in md
     assert "| joint vs sampling | place success | 10 | 7 | 0 | 1 | 0.01562 |" in md
+    assert md.count("### Release") == 2  # one per suite (the fixture has no release columns: nothing touched)
 
 
 def test_every_plot_is_written(run_dir: Path) -> None:

@@ -6,7 +6,9 @@ import math
 
 import pytest
 
+from jointpnp_cli.bench.aggregate import release_summaries
 from jointpnp_cli.bench.stats import mcnemar_exact, paired_test, spread, wilson_interval
+from jointpnp_cli.trial.record import FailureStage, TrialRecord, TrialStatus
 
 
 @pytest.mark.parametrize(
@@ -63,3 +65,18 @@ def test_spread_ignores_stages_that_did_not_run() -> None:
     assert s.sd == pytest.approx(math.sqrt(500 / 3))
     assert spread([]).n == 0 and math.isnan(spread([math.nan]).mean)
     assert math.isnan(spread([3.0]).sd)
+
+
+def test_release_summary_counts_touchdowns_quiet_releases_and_release_failures() -> None:
+    """Four trials by hand: two reached touchdown (peaks 0.02 and 0.3 m/s: one quiet), one fell over after the
+    release, one never got there (a drop in transfer: no release columns, not a release failure)."""
+
+    def row(k: int, peak: float, shift: float, stage: str, reason: str) -> TrialRecord:
+        return TrialRecord("s", f"s_{k}", "joint", 0, k, TrialStatus.OK if not reason else TrialStatus.EXEC_FAILED,
+                           FailureStage(stage), reason, release_peak_speed_m_s=peak, release_shift_m=shift)  # fmt: skip
+
+    rows = [row(0, 0.02, 0.001, "", ""), row(1, 0.3, 0.04, "place", "fell_over"),
+            row(2, math.nan, math.nan, "transfer", "dropped_in_transfer"), row(3, 0.01, 0.003, "", "")]  # fmt: skip
+    (r,) = release_summaries(rows)
+    assert (r.n, r.touched, r.quiet, r.failures) == (4, 3, 2, 1)
+    assert r.peak.median == pytest.approx(0.02) and r.shift.median == pytest.approx(0.003)
