@@ -37,6 +37,9 @@ __all__ = [
 ]
 
 SUITES = ("unreachable_target", "clutter_pack", "inline", "stack")
+# Inline's G = exp(−α·d⊥²) on the scale of its success rule (a cup within 2 cm of the line, LINE_TOL): α = 2500
+# 1/m² gives G = e⁻¹ at 2 cm and 0.78 at 1 cm (α = 1 gave 0.99 at 10 cm: no pull toward the line at all).
+INLINE_ALPHA = 2500.0
 PICK_TABLE = TableSpec("pick_table", (0.55, -0.45), (0.60, 0.50))
 PLACE_TABLE = TableSpec("place_table", (0.70, 0.45), (0.80, 0.60))
 TABLES = (PICK_TABLE, PLACE_TABLE)
@@ -194,6 +197,7 @@ def _inline(rng: np.random.Generator, k: int, seed: int, cfg: Config) -> SceneSp
     order = [cups[i].name for i in rng.permutation(len(cups))]
     task = TaskSpec(
         cost="inline",
+        alpha=INLINE_ALPHA,
         region=PLACE_TABLE.name,
         sequence=tuple(order),
         extra={"line": {"point": list(point), "angle": angle}},

@@ -37,7 +37,7 @@ objects:
   role: pick
 task:
   cost: inline
-  alpha: 1.0
+  alpha: 2500.0
   region: place_table
   sequence: [cup1, cup3, cup2, cup4]
   line:

@@ -75,6 +75,7 @@ def test_benchmark_worker_and_pnp_plan_give_the_same_trial(make: Any, tmp_path: 
     plan_out = outcome(tmp_path / "plan")
     assert same(plan_out, outcome(tmp_path / "bench")) == []
     assert plan_out["seed"] == record.seed == seed and plan_out["steps_placed"] == record.steps_placed
+    assert len(plan_out["steps_json"]) == len(scene.task.sequence)  # a sequence reaches its second step
 
 
 @pytest.mark.sim
