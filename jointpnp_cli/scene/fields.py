@@ -45,6 +45,14 @@ class FieldReader:
             self.fail(fld, "a positive number", val)
         return float(val)
 
+    def flag(self, d: dict, key: str, fld: str, default: bool = False) -> bool:
+        if key not in d:
+            return default
+        if not isinstance(d[key], bool):
+            self.fail(fld, "true or false", d[key])
+            return default
+        return d[key]
+
     def integer(self, d: dict, key: str, fld: str, default: int | None) -> Any:
         if key not in d or d[key] is None:
             return default

@@ -26,9 +26,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from jointpnp_cli.errors import InputError
-from jointpnp_cli.geometry import quat_to_matrix, yaw_quat
+from jointpnp_cli.geometry import quat_to_matrix
 from jointpnp_cli.scene import external
 from jointpnp_cli.scene.library import BUILTINS, MAX_PARTS, Part, Vec3
 
@@ -75,9 +76,16 @@ class ObjectModel:
         """Height (m) of the body origin above the surface the upright object rests on."""
         return self.extents[2] / 2 + self.margin
 
-    def rest_pose(self, xy: Any, yaw: float, top_z: float) -> tuple[np.ndarray, np.ndarray]:
-        """(position, quat) that stands the object upright on a surface at ``top_z``, centred on ``xy``."""
-        return np.array([xy[0], xy[1], top_z + self.rest_offset_z]), yaw_quat(yaw)
+    def rest_offset(self, quat: Any) -> float:
+        """Height (m) of the body origin above the surface the object rests on in orientation ``quat``
+        (x, y, z, w): the depth of the lowest point of its collision shape so turned, plus the hull margin."""
+        turn = Rotation.from_quat(np.asarray(quat, dtype=float))
+        return self.margin - min(float(part_aabb(_turned(p, turn))[0, 2]) for p in self.collision)
+
+    def rest_pose(self, xy: Any, quat: Any, top_z: float) -> tuple[np.ndarray, np.ndarray]:
+        """(position, quat) that rests the object in orientation ``quat`` on a surface at ``top_z``, its body
+        origin above ``xy``."""
+        return np.array([xy[0], xy[1], top_z + self.rest_offset(quat)]), np.asarray(quat, dtype=float)
 
 
 # ----------------------------------------------------------------------------- names
@@ -229,6 +237,12 @@ def _vec3(v: Any) -> Vec3:
 def _centred(parts: tuple[Part, ...]) -> tuple[tuple[Part, ...], Vec3]:
     lo, hi = _parts_aabb(parts)
     return _shifted(parts, -(lo + hi) / 2), _vec3(hi - lo)
+
+
+def _turned(part: Part, turn: Rotation) -> Part:
+    """``part`` with its parent frame turned by ``turn`` about the origin."""
+    quat = (turn * Rotation.from_quat(part.quat)).as_quat()
+    return replace(part, pos=_vec3(turn.apply(part.pos)), quat=(quat[0], quat[1], quat[2], quat[3]))
 
 
 def _shifted(parts: tuple[Part, ...], offset: np.ndarray) -> tuple[Part, ...]:

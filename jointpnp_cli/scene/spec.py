@@ -1,4 +1,4 @@
-"""Scene files (DESIGN §5): typed dataclasses, loading, and validation that names file and field.
+"""Scene files (DESIGN §5): typed dataclasses (objects: object_spec), loading, validation naming file and field.
 
 ``load_scene(path)`` returns a :class:`SceneSpec` or raises :class:`InputError` listing *every*
 problem found (file, dotted field, what was expected). Fields beyond the schema are kept in
@@ -16,9 +16,10 @@ import yaml
 
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.scene.fields import FieldReader, dump_yaml, read_yaml
+from jointpnp_cli.scene.object_spec import ROLES as ROLES
+from jointpnp_cli.scene.object_spec import ObjectSpec, parse_object
 
 COSTS = ("target", "pack", "stack", "inline")
-ROLES = ("pick", "clutter")
 
 
 @dataclass(frozen=True)
@@ -38,20 +39,6 @@ class TableSpec:
         cx, cy = self.center
         hx, hy = self.size[0] / 2, self.size[1] / 2
         return (cx - hx, cx + hx, cy - hy, cy + hy)
-
-
-@dataclass(frozen=True)
-class ObjectSpec:
-    """An object resting on table ``on`` at ``xy`` (its footprint centre) with heading ``yaw`` (rad)."""
-
-    name: str
-    model: str
-    on: str
-    xy: tuple[float, float]
-    yaw: float = 0.0
-    role: str = "clutter"  # pick | clutter
-    scale: float = 1.0
-    mass: float | None = None  # kg; None: the model's own mass
 
 
 @dataclass(frozen=True)
@@ -159,7 +146,7 @@ def parse_scene(data: Any, src: str = "<scene>", path: Path | None = None) -> Sc
         raise InputError.single(src, "(top level)", "a mapping with name, tables, objects, task", type(data).__name__)
     name = v.string(data, "name", "name")
     tables = v.items(data, "tables", _parse_table)
-    objects = v.items(data, "objects", _parse_object)
+    objects = v.items(data, "objects", parse_object)
     task = v.sub(data, "task", _parse_task)
     cameras = _parse_cameras(v, data.get("cameras", "default"))
     scene = SceneSpec(
@@ -193,24 +180,6 @@ def _parse_table(v: FieldReader, d: dict, fld: str) -> TableSpec:
         center=v.vector(d, "center", f"{fld}.center", 2),
         size=size,
         top_z=v.number(d, "top_z", f"{fld}.top_z", default=0.0),
-    )
-
-
-def _parse_object(v: FieldReader, d: dict, fld: str) -> ObjectSpec:
-    v.unknown(d, {"name", "model", "on", "xy", "yaw", "role", "scale", "mass"}, fld)
-    role = v.string(d, "role", f"{fld}.role", default="clutter")
-    if role not in ROLES:
-        v.fail(f"{fld}.role", "one of " + ", ".join(ROLES), role)
-    mass = v.number(d, "mass", f"{fld}.mass", positive=True) if "mass" in d else None
-    return ObjectSpec(
-        name=v.string(d, "name", f"{fld}.name") or "",
-        model=v.string(d, "model", f"{fld}.model") or "",
-        on=v.string(d, "on", f"{fld}.on") or "",
-        xy=v.vector(d, "xy", f"{fld}.xy", 2),
-        yaw=v.number(d, "yaw", f"{fld}.yaw", default=0.0),
-        role=role or "clutter",
-        scale=v.number(d, "scale", f"{fld}.scale", default=1.0, positive=True),
-        mass=mass,
     )
 
 
@@ -355,6 +324,11 @@ def _object_dict(obj: ObjectSpec) -> dict[str, Any]:
         d.pop("mass")
     if obj.scale == 1.0:
         d.pop("scale")
+    rpy, settle = d.pop("rpy"), d.pop("settle")
+    if rpy is not None:  # in yaw's place
+        d = {("rpy" if k == "yaw" else k): (rpy if k == "yaw" else val) for k, val in d.items()}
+    if settle:
+        d["settle"] = True
     return d
 
 
@@ -372,12 +346,12 @@ def _task_dict(task: TaskSpec) -> dict[str, Any]:
 
 
 def _clean(d: dict[str, Any]) -> dict[str, Any]:
-    """Tuples to lists and floats rounded to 0.1 mm / 1e-4 rad, so files stay readable."""
+    """Tuples to lists and floats rounded to 0.1 mm / 1e-4 rad (never -0.0), so files stay readable."""
     out: dict[str, Any] = {}
     for k, val in d.items():
         if isinstance(val, tuple | list):
-            val = [round(x, 4) if isinstance(x, float) else x for x in val]
+            val = [round(x, 4) + 0.0 if isinstance(x, float) else x for x in val]
         elif isinstance(val, float):
-            val = round(val, 4)
+            val = round(val, 4) + 0.0
         out[k] = val
     return out

@@ -1,8 +1,9 @@
 """A simulated world: one scene in its own PyBullet client (never the global one).
 
 ``World.build(scene, cfg)`` creates the floor, the tables (boxes whose tops are at ``top_z``), the
-objects (resting on their tables at the requested ``xy``/``yaw``) and the robot, then lets physics
-settle. States can be saved and restored; the robot can be moved out of view for sensing.
+objects (resting on their tables at the requested ``xy``/``yaw`` or ``rpy``; those with ``settle: true``
+then dropped and left to come to rest) and the robot, then lets physics settle. States can be saved and
+restored; the robot can be moved out of view for sensing.
 """
 
 from __future__ import annotations
@@ -24,6 +25,9 @@ from jointpnp_cli.sim.bodies import spawn_object
 FLOOR_Z = -0.75  # m: the floor under the tables; an object below the table tops has fallen
 TABLE_RGBA = (0.72, 0.58, 0.42, 1.0)
 DROP_GAP = 0.001  # m: objects are spawned this far above their table, then settle
+DROP_SETTLE_S = 4.0  # s (simulated): the most a dropped object (settle: true) is given to come to rest
+REST_WINDOW_S = 0.3  # s: a dropped object is at rest once it has been still this long
+REST_SPIN = 0.05  # rad/s: … turning slower than this
 
 
 class World:
@@ -44,7 +48,8 @@ class World:
 
     @classmethod
     def build(cls, scene: SceneSpec, cfg: Config, robot: bool = True, settle: bool = True) -> World:
-        """Build ``scene``; with ``settle``, step physics until everything is at rest."""
+        """Build ``scene``; with ``settle``, let the dropped objects come to rest (:meth:`settle_dropped`, before
+        the robot is added) and step physics until everything is at rest."""
         world = cls(scene, cfg, connect(cfg.sim.gui))
         world._setup_physics(cfg.sim.physics)
         world._add_floor()
@@ -52,6 +57,8 @@ class World:
             world.table_ids[table.name] = world._add_table(table)
         for obj in scene.objects:
             world.add_object(obj)
+        if settle:
+            world.settle_dropped()
         if robot:
             world._add_robot()
         if settle:
@@ -82,10 +89,11 @@ class World:
         return body
 
     def add_object(self, obj: ObjectSpec, pose: Pose | None = None) -> int:
-        """Add ``obj``; by default standing upright on its table at ``obj.xy`` with heading ``obj.yaw``."""
+        """Add ``obj``; by default resting on its table at ``obj.xy`` in its orientation (upright at ``obj.yaw``,
+        or ``obj.rpy``), its lowest point :data:`DROP_GAP` above the table top."""
         model = resolve_model(obj.model, obj.scale, obj.mass, self.scene.base_dir)
         if pose is None:
-            position, quat = model.rest_pose(obj.xy, obj.yaw, self.scene.table(obj.on).top_z + DROP_GAP)
+            position, quat = model.rest_pose(obj.xy, obj.quat, self.scene.table(obj.on).top_z + DROP_GAP)
             pose = Pose(position, quat)
         body = spawn_object(self.client, model, pose.position, pose.quat, self.cfg.sim.physics)
         self.body_ids[obj.name] = body
@@ -150,6 +158,28 @@ class World:
                 if speed < phys.rest_speed and i > steps // 4:
                     break
         return speed
+
+    def settle_dropped(self) -> None:
+        """Let the objects with ``settle: true`` come to rest: step until every one of them has moved slower than
+        ``physics.rest_speed`` (and turned slower than :data:`REST_SPIN`) for :data:`REST_WINDOW_S`, at most
+        :data:`DROP_SETTLE_S`. Only simulated state decides when to stop, so a scene always rests the same way."""
+        dropped = [self.body_ids[o.name] for o in self.scene.objects if o.settle]
+        if not dropped:
+            return
+        phys = self.cfg.sim.physics
+        check = max(1, round(0.1 / phys.time_step))
+        calm = 0
+        for i in range(round(DROP_SETTLE_S / phys.time_step)):
+            self.client.stepSimulation()
+            if i % check != check - 1:
+                continue
+            calm = calm + 1 if all(self._resting(body, phys.rest_speed) for body in dropped) else 0
+            if calm * check * phys.time_step >= REST_WINDOW_S:
+                break
+
+    def _resting(self, body: int, rest_speed: float) -> bool:
+        lin, ang = self.client.getBaseVelocity(body)
+        return bool(np.linalg.norm(lin) < rest_speed and np.linalg.norm(ang) < REST_SPIN)
 
     @contextmanager
     def robot_stowed(self) -> Iterator[None]:

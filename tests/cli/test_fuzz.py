@@ -44,6 +44,12 @@ bad_vec2 = st.one_of(
     st.lists(finite, max_size=1), st.lists(finite, min_size=3, max_size=4),
     st.tuples(finite, bad_entry).map(list), st.tuples(bad_entry, finite).map(list),
 )  # fmt: skip
+bad_vec3 = st.one_of(
+    text, st.integers(), st.none(),
+    st.lists(finite, max_size=2), st.lists(finite, min_size=4, max_size=5),
+    st.tuples(finite, bad_entry, finite).map(list), st.tuples(finite, finite, bad_entry).map(list),
+)  # fmt: skip
+not_bool = st.one_of(text, st.integers(), st.floats(allow_nan=False), st.none())
 not_positive = st.floats(-5.0, 0.0)
 unknown_model = st.one_of(text.map(lambda t: "ycb/zz_" + t), text.map(lambda t: "nowhere/" + t),
                           text.filter(lambda t: "/" not in t).map(lambda t: f"missing_{t}.obj"))  # fmt: skip
@@ -80,6 +86,8 @@ def _slots() -> list[Slot]:
                      True),
                 Slot((*o, "xy"), f"objects[{i}].xy", st.one_of(bad_vec2, st.just([5.0, 5.0])), True),
                 Slot((*o, "yaw"), f"objects[{i}].yaw", non_number),
+                Slot((*o, "rpy"), f"objects[{i}].rpy", bad_vec3),  # (and next to yaw: both given)
+                Slot((*o, "settle"), f"objects[{i}].settle", not_bool),
                 Slot((*o, "role"), f"objects[{i}].role", st.one_of(non_string, text.filter(lambda t: t not in ROLES))),
                 Slot((*o, "scale"), f"objects[{i}].scale", st.one_of(non_number, not_positive)),
                 Slot((*o, "mass"), f"objects[{i}].mass", st.one_of(non_number, not_positive))]  # fmt: skip

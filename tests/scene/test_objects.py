@@ -13,7 +13,7 @@ from pybullet_utils.bullet_client import BulletClient
 
 from jointpnp_cli.config import PhysicsConfig
 from jointpnp_cli.config.compose import compose
-from jointpnp_cli.geometry import tilt_angle
+from jointpnp_cli.geometry import quat_from_euler, tilt_angle, yaw_quat
 from jointpnp_cli.scene.library import BUILTINS, MAX_PARTS, NOMINAL_EXTENTS, SUITE_RANDOM_URDFS
 from jointpnp_cli.scene.meshes import model_mesh
 from jointpnp_cli.scene.objects import check_model, resolve_model
@@ -205,3 +205,25 @@ def _rendered_points(client: BulletClient, body: int, eye: tuple[float, float, f
     clip_to_world = np.linalg.inv(np.reshape(proj, (4, 4)).T @ np.reshape(view, (4, 4)).T)
     world = ndc @ clip_to_world.T
     return world[:, :3] / world[:, 3:]
+
+
+@pytest.mark.parametrize("name", [*(f"ycb/{n}" for n in BUILTINS), *PYBULLET_MODELS, "pybullet/soccerball.urdf"])
+def test_rest_offset_is_the_depth_of_the_turned_shape(name: str) -> None:
+    """Upright (any yaw) it is half the height plus the hull margin; turned, the lowest point of the turned
+    collision shape: for a model turned upside down the same, on its side half its y extent (bounding box)."""
+    model = resolve_model(name)
+    for yaw in (0.0, 0.7, -2.5):
+        assert model.rest_offset(yaw_quat(yaw)) == pytest.approx(model.rest_offset_z, abs=1e-9)
+    assert model.rest_offset(quat_from_euler(math.pi, 0.0, 0.4)) == pytest.approx(model.rest_offset_z, abs=1e-9)
+    on_side = model.rest_offset(quat_from_euler(math.pi / 2, 0.0, 0.0))
+    assert on_side == pytest.approx(model.extents[1] / 2 + model.margin, abs=1e-9)
+
+
+def test_rest_offset_of_a_tilted_box_and_ball() -> None:
+    box = resolve_model("ycb/cracker_box")  # one box part
+    dx, _, dz = box.extents
+    tilt = 0.3  # about y: the lowest corner is at depth (dx sin + dz cos) / 2
+    expected = (dx * math.sin(tilt) + dz * math.cos(tilt)) / 2
+    assert box.rest_offset(quat_from_euler(0.0, tilt, 1.1)) == pytest.approx(expected, abs=1e-9)
+    ball = resolve_model("pybullet/soccerball.urdf")
+    assert ball.rest_offset(quat_from_euler(0.3, -1.2, 2.0)) == pytest.approx(0.5, abs=1e-9)

@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 import copy
+import math
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 import yaml
 
 from jointpnp_cli.errors import InputError
-from jointpnp_cli.scene.spec import load_scene, parse_scene, save_scene
+from jointpnp_cli.geometry import quat_to_matrix
+from jointpnp_cli.scene.spec import load_scene, parse_scene, read_yaml, save_scene
 
 GOOD: dict[str, Any] = {
     "name": "t",
@@ -59,6 +62,13 @@ def test_good_scene_parses() -> None:
         ("objects.0.on", "kitchen", "objects[0].on"),
         ("objects.0.role", "thief", "objects[0].role"),
         ("objects.1.yaw", "north", "objects[1].yaw"),
+        ("objects.1.rpy", [0.1, 0.2], "objects[1].rpy"),
+        ("objects.1.rpy", [0.1, 0.2, 0.3, 0.4], "objects[1].rpy"),
+        ("objects.1.rpy", [0.1, math.nan, 0.3], "objects[1].rpy"),
+        ("objects.1.rpy", [math.inf, 0.0, 0.0], "objects[1].rpy"),
+        ("objects.1.rpy", "flat", "objects[1].rpy"),
+        ("objects.1.settle", "yes", "objects[1].settle"),
+        ("objects.1.settle", 1, "objects[1].settle"),
         ("objects.1.colour", "red", "objects[1].colour"),
         ("tables.1.size", [0.8, -1.0], "tables[1].size"),
         ("tables", [], "tables"),
@@ -160,3 +170,34 @@ def test_on_is_a_key_not_a_boolean(tmp_path: Path) -> None:
     assert scene.pick.on == "t"
     save_scene(scene, tmp_path / "again.yaml")
     assert "\n  on: t\n" in (tmp_path / "again.yaml").read_text()
+
+
+def test_rpy_gives_any_orientation_and_yaw_its_third_angle() -> None:
+    scene = parse_scene(_with("objects.1.rpy", [math.pi / 2, 0.0, 0.4]), "rpy.yaml")
+    obj = scene.object("c1")
+    assert obj.rpy == (math.pi / 2, 0.0, 0.4) and obj.yaw == 0.4 and not obj.settle
+    rot = quat_to_matrix(obj.quat)
+    assert np.allclose(rot[:, 2], [math.sin(0.4), -math.cos(0.4), 0.0], atol=1e-12)  # rolled onto its side
+    upright = scene.object("pick")
+    assert upright.rpy is None and np.allclose(quat_to_matrix(upright.quat)[:, 2], [0.0, 0.0, 1.0])
+
+
+def test_rpy_and_yaw_together_is_an_error_naming_file_and_field() -> None:
+    data = _with("objects.0.rpy", [0.0, 0.0, 0.3])  # objects[0] has yaw: 0.3 too
+    with pytest.raises(InputError) as info:
+        parse_scene(data, "both.yaml")
+    [problem] = info.value.problems
+    assert (problem.source, problem.field) == ("both.yaml", "objects[0].rpy")
+    assert "not both" in problem.expected and "yaw" in problem.expected
+
+
+def test_rpy_and_settle_round_trip(tmp_path: Path) -> None:
+    data = _with("objects.1.rpy", [0.5, -0.25, 1.0])
+    data["objects"][0]["settle"] = True
+    scene = parse_scene(data, "s.yaml")
+    save_scene(scene, tmp_path / "s.yaml")
+    written = read_yaml((tmp_path / "s.yaml").read_text())["objects"]
+    assert written[0]["settle"] is True and "rpy" not in written[0] and written[0]["yaw"] == 0.3
+    assert written[1]["rpy"] == [0.5, -0.25, 1.0] and "yaw" not in written[1] and "settle" not in written[1]
+    assert list(written[1])[:5] == ["name", "model", "on", "xy", "rpy"]  # rpy where yaw would be
+    assert load_scene(tmp_path / "s.yaml").objects == scene.objects
