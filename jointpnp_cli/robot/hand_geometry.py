@@ -302,4 +302,3 @@ def wrist_span_violation(palm: torch.Tensor, geom: HandGeometry) -> torch.Tensor
     wrist = transform_points_t(palm, geom.sphere_centres[-1:].to(palm))[:, 0]
     d = (wrist - palm.new_tensor(robot.SHOULDER)).norm(dim=-1)
     return torch.stack([robot.WRIST_SPAN[0] - d, d - robot.WRIST_SPAN[1]], dim=-1)
-
