@@ -152,7 +152,7 @@ RANGES: dict[str, Range] = {
     "planning.solver.mu_max": _pos(), "planning.solver.lambda_max": _pos(), "planning.solver.tol": _pos(),
     "planning.solver.ftol": _nonneg(), "planning.solver.xtol": _nonneg(), "planning.solver.stall_iters": COUNT,
     "planning.solver.inner_gtol": _nonneg(), "planning.solver.inner_ftol": _nonneg(),
-    "planning.solver.memory": COUNT,
+    "planning.solver.memory": COUNT, "planning.solver.prune_margin": _nonneg(),
     "planning.w_grasp": _nonneg(), "planning.w_place": _nonneg(), "planning.w_joint_reg": _nonneg(),
     "planning.rest_band": _nonneg(M), "planning.upright_tol_deg": Range(0.0, 180.0, unit=DEG),
     "planning.stack_tol": _pos(M), "planning.temperature": _pos(M), "planning.joint_margin": Range(0.0, 1.0, unit=RAD),

@@ -17,9 +17,10 @@ Res = TypeVar("Res")
 
 
 class Lockstep(Generic[Req, Res]):
-    """Gathers one request per active client into one call ``batch_fn(requests in client order) -> responses``."""
+    """Gathers one request per active client into one call ``batch_fn(requests in client order) -> responses``
+    (a response that is an exception is raised in its client)."""
 
-    def __init__(self, batch_fn: Callable[[Sequence[Req]], Sequence[Res]], clients: int):
+    def __init__(self, batch_fn: Callable[[Sequence[Req]], Sequence[Res | BaseException]], clients: int):
         self._fn = batch_fn
         self._active = clients
         self._cond = threading.Condition()

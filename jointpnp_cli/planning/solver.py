@@ -8,7 +8,10 @@ gradients come from autograd. Outer loop (PHR / Powell–Hestenes–Rockafellar,
 * multipliers ``λ ← clip(λ + μ g, 0, λ_max)``, ``ν ← ν + μ h``; penalty ``μ ← min(ρ μ, μ_max)`` when the
   violation ``max(g⁺, |h|)`` did not shrink to ``shrink ×`` its previous value,
 * stop when the violation is ≤ ``tol`` and the objective or the step stopped moving (``ftol``, ``xtol``), when
-  ``μ = μ_max`` and the violation stalls for ``stall_iters`` iterations, or after ``outer_iters``.
+  ``μ = μ_max`` and the violation stalls for ``stall_iters`` iterations, or after ``outer_iters``;
+* with ``prune_margin`` > 0, an init that has done an outer iteration stops (keeping its last outer iterate) as
+  soon as its f exceeds the f of some feasible init (violation ≤ ``tol`` at its last outer iterate) by more than
+  the margin: it is dominated, and its remaining evaluations would only lengthen the batch.
 
 Several initialisations: with ``batched`` each is solved by its own outer loop and its own L-BFGS-B (exactly the
 algorithm of a lone solve) in its own thread, and every merit evaluation they ask for is gathered into ONE torch
@@ -16,6 +19,8 @@ pass over the batch of still-running inits (:mod:`lockstep`): passes = the longe
 L-BFGS-B run on the stacked vector with the summed merits was measured first: it shares one line search and one
 curvature memory between the inits, needed as many passes as all lone solves together and reached different,
 often worse, local optima; see ``benchmarks/perf_solver.py``.) Rows of x must be independent in the problem.
+Pruning is decided at the start of a round, when every running init waits for it (so it does not depend on
+thread timing: same inputs, same result).
 :func:`solve` keeps the best feasible result (lowest f among violation ≤ tol), else the least infeasible.
 """
 
@@ -138,10 +143,16 @@ class _Run:
     time_s: float = 0.0
 
 
+class _Pruned(Exception):
+    """The response to an evaluation request of a dominated init (see ``prune_margin``): its run stops."""
+
+
 @dataclass(frozen=True)
 class _Request:
-    """One merit evaluation at ``x (n,)`` with multipliers ``lam (m,)``, ``nu (p,)`` (None: zeros) and penalty."""
+    """One merit evaluation for run ``run`` at ``x (n,)`` with multipliers ``lam (m,)``, ``nu (p,)`` (None: zeros)
+    and penalty."""
 
+    run: int
     x: np.ndarray
     lam: np.ndarray | None
     nu: np.ndarray | None
@@ -160,6 +171,7 @@ class _Eval:
 
 
 Evaluate = Callable[[_Request], _Eval]
+Batch = Callable[[Sequence[_Request]], list[_Eval | BaseException]]
 
 
 # ----------------------------------------------------------------------------- public API
@@ -187,15 +199,31 @@ def solve_each(
     runs = [_Run(k, np.clip(row, lower, upper), mu=cfg.mu0) for k, row in enumerate(x0)]
     dev = torch.device(device)
 
-    def batch(requests: Sequence[_Request]) -> list[_Eval]:
-        return _evaluate_batch(problem, requests, dev)
+    def batch(requests: Sequence[_Request]) -> list[_Eval | BaseException]:
+        pruned = [_dominated(runs[q.run], runs, cfg) for q in requests]
+        live = [q for q, p in zip(requests, pruned, strict=True) if not p]
+        evals = iter(_evaluate_batch(problem, live, dev) if live else [])
+        return [_Pruned() if p else next(evals) for p in pruned]
 
     if cfg.batched and len(runs) > 1:
         _solve_lockstep(problem, runs, cfg, batch)
     else:
         for r in runs:
-            _solve_guarded(problem, r, cfg, lambda q: batch([q])[0])
+            _solve_guarded(problem, r, cfg, lambda q: _raised(batch([q])[0]))
     return [_result(problem, r, cfg, dev) for r in runs]
+
+
+def _raised(out: _Eval | BaseException) -> _Eval:
+    if isinstance(out, BaseException):
+        raise out
+    return out
+
+
+def _dominated(r: _Run, runs: Sequence[_Run], cfg: SolverConfig) -> bool:
+    """Run ``r`` (after an outer iteration) has f above a feasible run's f by more than ``prune_margin``."""
+    if cfg.prune_margin <= 0 or r.outer < 1:
+        return False
+    return any(s is not r and s.violation <= cfg.tol and r.f > s.f + cfg.prune_margin for s in runs)
 
 
 def solve_ranked(
@@ -226,9 +254,7 @@ def best_result(results: Sequence[SolveResult]) -> SolveResult:
 # ----------------------------------------------------------------------------- outer loop
 
 
-def _solve_lockstep(
-    problem: Problem, runs: list[_Run], cfg: SolverConfig, batch: Callable[[Sequence[_Request]], list[_Eval]]
-) -> None:
+def _solve_lockstep(problem: Problem, runs: list[_Run], cfg: SolverConfig, batch: Batch) -> None:
     """Each run in its own thread; their evaluations are gathered into one batched torch pass per round."""
     lock: Lockstep[_Request, _Eval] = Lockstep(batch, len(runs))
 
@@ -250,6 +276,8 @@ def _solve_guarded(problem: Problem, r: _Run, cfg: SolverConfig, evaluate: Evalu
     start = time.perf_counter()
     try:
         _solve_run(problem, r, cfg, evaluate)
+    except _Pruned:
+        r.done = True  # dominated: r keeps its last outer iterate (x, f, violation and multipliers agree)
     except Exception as exc:  # a failing problem is a named outcome, not a crash of the planner
         r.error = f"{type(exc).__name__}: {exc}"
     finally:
@@ -258,7 +286,7 @@ def _solve_guarded(problem: Problem, r: _Run, cfg: SolverConfig, evaluate: Evalu
 
 def _solve_run(problem: Problem, r: _Run, cfg: SolverConfig, evaluate: Evaluate) -> None:
     """The AL outer loop of one initialisation, updating ``r`` in place."""
-    e = evaluate(_Request(r.x, None, None, r.mu))
+    e = evaluate(_Request(r.index, r.x, None, None, r.mu))
     r.lam, r.nu, r.evals = np.zeros(e.g.size), np.zeros(e.h.size), r.evals + 1
     r.f, r.violation = e.f, _violation(e.g, e.h)
     lower, upper = problem.bounds
@@ -296,7 +324,7 @@ def _inner(r: _Run, lower: np.ndarray, upper: np.ndarray, cfg: SolverConfig, eva
     last: list[tuple[np.ndarray, _Eval]] = []
 
     def fun(x: np.ndarray) -> tuple[float, np.ndarray]:
-        e = evaluate(_Request(x.copy(), r.lam, r.nu, r.mu))
+        e = evaluate(_Request(r.index, x.copy(), r.lam, r.nu, r.mu))
         r.evals += 1
         last[:] = [(x.copy(), e)]
         if not (np.isfinite(e.merit) and np.all(np.isfinite(e.grad))):
@@ -310,7 +338,7 @@ def _inner(r: _Run, lower: np.ndarray, upper: np.ndarray, cfg: SolverConfig, eva
     if last and np.array_equal(last[0][0], r.x):
         return last[0][1]
     r.evals += 1
-    return evaluate(_Request(r.x, r.lam, r.nu, r.mu))
+    return evaluate(_Request(r.index, r.x, r.lam, r.nu, r.mu))
 
 
 def _evaluate_batch(problem: Problem, requests: Sequence[_Request], device: torch.device) -> list[_Eval]:

@@ -119,6 +119,22 @@ def test_keeps_the_best_of_several_inits() -> None:
     assert best.init_index == 2 and best.x[0] < -0.9 and best.f == min(r.f for r in each)
 
 
+@pytest.mark.parametrize("batched", [False, True], ids=["loop", "batched"])
+def test_prune_margin_stops_dominated_inits_and_keeps_the_best(batched: bool) -> None:
+    """The shallow minima (f ≈ 0.3) are 0.6 above the deep one: with a 0.1 margin, the inits there stop once the
+    deep one is feasible and they have done an outer iteration; the best result and its x do not change."""
+    problem = FunctionProblem(*free(1), lambda x: {"w": (x[:, 0] ** 2 - 1) ** 2 + 0.3 * x[:, 0]})
+    x0s = np.array([[-1.3], [1.2], [0.9], [1.5]])
+    plain = SolverConfig(batched=batched, ftol=1e-12, xtol=1e-12)
+    pruned = dataclasses.replace(plain, prune_margin=0.1)
+    base, each = solve_each(problem, x0s, plain), solve_each(problem, x0s, pruned)
+    assert best_result(each).init_index == 0 and np.array_equal(best_result(each).x, best_result(base).x)
+    assert all(p.evaluations <= b.evaluations for p, b in zip(each, base, strict=True))
+    assert sum(p.evaluations for p in each) < sum(b.evaluations for b in base)
+    again = solve_each(problem, x0s, pruned)
+    assert [r.evaluations for r in again] == [r.evaluations for r in each]
+
+
 def _fake(f: float, viol: float, status: SolveStatus, index: int) -> SolveResult:
     return SolveResult(np.zeros(1), status, f, {}, {}, viol, 1, 1, 1, 0.0, init_index=index)
 
