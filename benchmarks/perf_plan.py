@@ -4,13 +4,15 @@ Each scene is built and sensed once; every method then plans from the same obser
 methods differ only in their own work. Planning time = ``sdf`` (object SDF grids) + ``grasp_model`` (checkpoint
 load, one encoding of the view) + ``init`` (MDN grasps with IK, place prior, IK of placements) + ``solve`` (the
 augmented-Lagrangian solves). Printed per method: feasible share, median and spread (IQR, min–max) of planning
-time, median per stage, mean placement likelihood G and distance to the target of the feasible plans.
+time, median per stage, mean placement likelihood G and distance to the target of the feasible plans, and the
+ratio of the joint and sequential median planning times (issue 16).
 
 BLAS threads: scipy's L-BFGS-B calls OpenBLAS on tiny matrices; this script sets ``OPENBLAS_NUM_THREADS=1``
 unless the environment sets it (before numpy is imported). Torch threads: ``planning.threads`` (default 1).
 
 Usage: ``.venv/bin/python benchmarks/perf_plan.py [--n 30] [--methods joint,sequential,sampling]
-[--checkpoint PATH] [OVERRIDES...]``. The last line is ``plan: <method>_median_s=… <method>_feasible=… …``.
+[--checkpoint PATH] [OVERRIDES...]``. The last line is ``plan: <method>_median_s=… <method>_feasible=… …
+joint_over_sequential=…``.
 """
 
 from __future__ import annotations
@@ -101,6 +103,12 @@ def main() -> None:
         times = [p.times["plan"] for p, _ in rows[m]]
         share = sum(p.feasible for p, _ in rows[m]) / len(rows[m])
         parts.append(f"{m}_median_s={statistics.median(times):.2f} {m}_feasible={share:.2f}")
+    if "joint" in rows and "sequential" in rows:
+        ratio = statistics.median(p.times["plan"] for p, _ in rows["joint"]) / statistics.median(
+            p.times["plan"] for p, _ in rows["sequential"]
+        )
+        print(f"joint/sequential median plan time: {ratio:.2f}")
+        parts.append(f"joint_over_sequential={ratio:.2f}")
     print("plan: " + " ".join(parts))
 
 

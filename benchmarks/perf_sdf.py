@@ -13,7 +13,8 @@ cylinders sampled as partial surfaces (top and camera-facing sides, 3 mm spacing
 * memory: peak RSS growth (``VmHWM``, reset first) of a child process that builds the scene and runs the
   queries (and of one that builds the dense baseline), plus the exact tensor bytes.
 
-Usage: ``.venv/bin/python benchmarks/perf_sdf.py [--synthetic] [--reps N] [--threads N]``. The last line is
+Usage: ``.venv/bin/python benchmarks/perf_sdf.py [--synthetic] [--reps N] [--threads N]`` (threads: default the
+planner's ``planning.threads``, the count its targets hold at; issue 16). The last line is
 ``sdf: build_ms=<mean per object> query_us_per_1k=<one grid, 100k points with gradients> ratio_vs_dense_edt=
 <dense signed / ours, scene build> peak_mb=<ours>``; the scene query (all 7 grids + table) is in the table.
 Times are medians after a warm-up; on a shared 2-core machine they move with the neighbours' load.
@@ -38,6 +39,7 @@ import torch
 from scipy import ndimage
 
 from jointpnp_cli.config import SDFConfig
+from jointpnp_cli.config.schema.planning import PlanningConfig
 from jointpnp_cli.mapping.scene_sdf import SceneSDF, TablePlane
 from jointpnp_cli.mapping.sdf_grid import SDFGrid, build_object_sdf, query
 
@@ -325,7 +327,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--synthetic", action="store_true", help="synthetic boxes/cylinders, not sensed clouds")
     parser.add_argument("--reps", type=int, default=7)
-    parser.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's default)")
+    parser.add_argument(
+        "--threads",
+        type=int,
+        default=PlanningConfig().threads,
+        help="torch threads (default: the planner's, planning.threads; 0: torch's default)",
+    )
     parser.add_argument("--memory-child", nargs=2, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.memory_child:

@@ -111,6 +111,7 @@ class ArmKinematics:
         self.upper = torch.tensor(ARM_UPPER, dtype=dtype, device=self.device)
         self.frame_names: tuple[str, ...] = tuple(self.chain.get_frame_names(exclude_fixed=False))
         self._frame_idx = {name: self.chain.frame_to_idx[name] for name in self.frame_names}
+        self._palm_terms = _palm_terms(self.chain, self._frame_idx[PALM_LINK])
 
     def _all_frames(self, q: Tensor) -> Tensor:
         """World transforms of every chain frame, ``[n_frames, N, 4, 4]`` for ``q`` [N, 7]."""
@@ -122,8 +123,21 @@ class ArmKinematics:
         return self._all_frames(flat)[self._frame_idx[name]].reshape(*q.shape[:-1], 4, 4)
 
     def fk(self, q: Tensor) -> Tensor:
-        """Palm pose ``[..., 4, 4]`` in the base/world frame for ``q`` [..., 7] rad."""
-        return self.frame(q, PALM_LINK)
+        """Palm pose ``[..., 4, 4]`` in the base/world frame for ``q`` [..., 7] rad.
+
+        The palm alone, fused (the planner's hot path): per joint ``A_i = P_i·R_i(q_i)`` with the fixed offsets
+        before it folded into ``P_i`` and ``R_i = I + sin q·K_i + (1 − cos q)·K_i²`` (Rodrigues, ``K_i`` the
+        axis' cross-product matrix), all seven in one expression, then their product with the fixed tail
+        (pairwise: 3 batched products); plain autograd (the pose of :meth:`frame`, which computes every frame).
+        """
+        p0, p1, p2, tail = self._palm_terms
+        flat = q.reshape(-1, N_ARM).to(p0)
+        s, c = flat.sin()[..., None, None], flat.cos()[..., None, None]
+        a = torch.addcmul(torch.addcmul(p0, s, p1), 1.0 - c, p2)  # (N, 7, 4, 4)
+        a = torch.cat([a, tail.expand(len(a), 1, 4, 4)], 1)  # (N, 8, 4, 4): the product in 3 halvings
+        while a.shape[1] > 1:
+            a = a[:, 0::2] @ a[:, 1::2]
+        return a[:, 0].reshape(*q.shape[:-1], 4, 4)
 
     def fk_flange(self, q: Tensor) -> Tensor:
         """Flange pose ``[..., 4, 4]`` in the base/world frame for ``q`` [..., 7] rad."""
@@ -279,6 +293,29 @@ def _within(err: Tensor, tol: tuple[float, float]) -> Tensor:
 def _solved(err: Tensor, tol: tuple[float, float], n_seeds: int) -> Tensor:
     """Bool ``[N]``, error norms ``[N, 2]`` in groups of ``n_seeds``: some row of the group is in ``tol``."""
     return _within(err, tol).reshape(-1, n_seeds).any(-1).repeat_interleave(n_seeds)
+
+
+def _palm_terms(chain: pk.SerialChain, palm: int) -> tuple[Tensor, Tensor, Tensor, Tensor]:
+    """``(P, P·K, P·K², tail)``: per revolute joint ``[7, 4, 4]`` the fixed offsets since the previous joint
+    (times its axis' cross-product matrix ``K``, once and twice), and the fixed offsets after the last joint.
+    The chain is serial (frame f's parent is f − 1) up to the palm frame."""
+    offsets, types, axes = chain._static_offsets, chain.joint_type_indices, chain.axes
+    if not all(int(p) == f - 1 for f, p in enumerate(chain._direct_parent_idx[: palm + 1].tolist())):
+        raise ValueError("the arm chain is not serial up to the palm")
+    pending, p0, pk_, pkk = torch.eye(4, dtype=offsets.dtype, device=offsets.device), [], [], []
+    for f in range(palm + 1):
+        pending = pending @ offsets[f]
+        if int(types[f]) == 1:  # revolute
+            x, y, z = axes[int(chain._joint_indices_clamped[f])].tolist()
+            k = offsets.new_zeros(4, 4)
+            k[:3, :3] = offsets.new_tensor([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+            p0.append(pending)
+            pk_.append(pending @ k)
+            pkk.append(pending @ k @ k)
+            pending = torch.eye(4, dtype=offsets.dtype, device=offsets.device)
+        elif int(types[f]) != 0:
+            raise ValueError(f"frame {f}: only revolute and fixed joints are supported")
+    return torch.stack(p0), torch.stack(pk_), torch.stack(pkk), pending
 
 
 def _without_contact(urdf: str) -> str:

@@ -70,7 +70,9 @@ def test_fk_matches_pybullet(kin: ArmKinematics, sim: tuple[BulletClient, int, d
             worst_pos = max(worst_pos, float(np.linalg.norm(T[:3, 3] - pos)))
             worst_rot = max(worst_rot, _angle(T[:3, :3], Rotation.from_quat(quat).as_matrix()))
     assert worst_pos < 1e-5 and worst_rot < 1e-5
-    assert torch.equal(kin.fk(q), frames[robot.PALM_LINK]) and torch.equal(kin.fk_flange(q), frames["flange"])
+    # fk is the fused palm-only product (other rounding than the per-frame chain): equal to 1e-12
+    assert torch.allclose(kin.fk(q), frames[robot.PALM_LINK], rtol=0, atol=1e-12)
+    assert torch.equal(kin.fk_flange(q), frames["flange"])
 
 
 def test_batch_shapes_and_autograd(kin: ArmKinematics) -> None:
