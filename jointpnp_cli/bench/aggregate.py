@@ -75,6 +75,7 @@ class MethodSummary:
     n: int
     grasps: int
     places: int
+    attempted: int  # trials that reached execution (a grasp was tried): status ok or exec_failed
     likelihood_mean: float
     plan: Spread
     total: Spread
@@ -100,6 +101,8 @@ class MethodSummary:
             "grasp_success_rate": _ratio(self.grasps, self.n),
             "grasp_ci_low": self.grasp_ci[0],
             "grasp_ci_high": self.grasp_ci[1],
+            "grasps_attempted": self.attempted,
+            "grasp_success_of_attempted": _ratio(self.grasps, self.attempted),
             "place_success_rate": _ratio(self.places, self.n),
             "place_ci_low": self.place_ci[0],
             "place_ci_high": self.place_ci[1],
@@ -169,6 +172,7 @@ def summarize_method(
         n=len(rows),
         grasps=sum(r.grasp_success for r in rows),
         places=sum(r.place_success for r in rows),
+        attempted=sum(r.status in (TrialStatus.OK, TrialStatus.EXEC_FAILED) for r in rows),
         likelihood_mean=sum(likelihood) / len(rows) if rows else math.nan,
         plan=spread(r.plan_time_s for r in rows),
         total=spread(r.total_time_s for r in rows),

@@ -30,6 +30,8 @@ SUMMARY_COLUMNS = (
     "grasp_success_rate",
     "grasp_ci_low",
     "grasp_ci_high",
+    "grasps_attempted",
+    "grasp_success_of_attempted",
     "place_success_rate",
     "place_ci_low",
     "place_ci_high",

@@ -107,14 +107,17 @@ def _success(summaries: list[MethodSummary], paper: PaperSuite | None) -> list[s
                 s.method,
                 str(s.n),
                 rate(s.grasps, s.n),
+                rate(s.grasps, s.attempted),
                 rate(s.places, s.n),
                 f"{s.likelihood_mean:.3f}" if s.n else NO,
                 f"{s.n_timeout} / {s.n_error}",
                 paper_rate(p, n, "place_success"),
             ]
         )
-    header = ["method", "n", "grasp success", "place success", "likelihood", "timeout / error", "paper place"]
-    return ["### Success", "", *table(header, rows), ""]
+    header = ["method", "n", "grasp success", "of grasps attempted", "place success", "likelihood", "timeout / error",
+              "paper place"]  # fmt: skip
+    note = "Grasps attempted: trials that reached execution (not stopped by planning, motion planning or the runner)."
+    return ["### Success", "", *table(header, rows), "", note, ""]
 
 
 def _times(summaries: list[MethodSummary], paper: PaperSuite | None) -> list[str]:

@@ -36,6 +36,14 @@ EXPECTED = {
     ("clutter_pack", "joint"): (4, 3, 2, 0.325, 95.0, math.sqrt(500 / 3), 95.0),
     ("clutter_pack", "sequential"): (4, 2, 1, 0.1, 70.0, 0.0, 70.0),
 }
+# suite, method → trials that reached execution (status ok or exec_failed): every grasp counted above was tried
+ATTEMPTED = {
+    ("unreachable_target", "joint"): 10,
+    ("unreachable_target", "sequential"): 6,
+    ("unreachable_target", "sampling"): 3,
+    ("clutter_pack", "joint"): 4,
+    ("clutter_pack", "sequential"): 2,
+}
 # suite, baseline, outcome → pairs, joint only (b), baseline only (c), both, exact McNemar p
 PAIRED = {
     ("unreachable_target", "sequential", "place_success"): (10, 4, 1, 4, 0.375),
@@ -97,6 +105,9 @@ def test_summary_csv_matches_hand_counts(run_dir: Path) -> None:
         assert float(r["plan_time_mean_s"]) == pytest.approx(mean, abs=1e-4)
         assert float(r["plan_time_sd_s"]) == pytest.approx(sd, abs=1e-4)
         assert float(r["plan_time_median_s"]) == pytest.approx(median, abs=1e-4)
+    for key, attempted in ATTEMPTED.items():
+        assert int(rows[key]["grasps_attempted"]) == attempted
+        assert float(rows[key]["grasp_success_of_attempted"]) == pytest.approx(EXPECTED[key][1] / attempted)
     joint = rows[("unreachable_target", "joint")]
     assert (float(joint["place_ci_low"]), float(joint["place_ci_high"])) == pytest.approx((0.490, 0.943), abs=5e-4)
     assert rows[("unreachable_target", "sequential")]["n_timeout"] == "1"
