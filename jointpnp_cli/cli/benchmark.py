@@ -35,6 +35,10 @@ def benchmark(
     video: Annotated[
         str | None, typer.Option(help="execution.mp4 per trial: failures (default), all or none (pipeline.video)")
     ] = None,
+    pictures: Annotated[
+        str | None,
+        typer.Option(help="PNGs per trial: none (default), final (final.png) or all (pipeline.pictures)"),
+    ] = None,
     trial_fn: Annotated[str | None, typer.Option(hidden=True, help="module:function of the trial (tests)")] = None,
     overrides: Overrides = None,
 ) -> None:
@@ -47,9 +51,10 @@ def benchmark(
 
     quiet_pybullet()
     videos = () if resume is not None and video is None else (f"pipeline.video={video or 'failures'}",)
+    pngs = () if resume is not None and pictures is None else (f"pipeline.pictures={pictures or 'none'}",)
     args = BenchmarkArgs(
         suite, method, n_scenes, repeats, workers, scheduler, out_dir, resume, timeout, trial_fn,
-        (*videos, *(overrides or ())), tuple(Path(p) for p in (scenes or "").split(",") if p.strip()),
+        (*videos, *pngs, *(overrides or ())), tuple(Path(p) for p in (scenes or "").split(",") if p.strip()),
     )  # fmt: skip
     try:
         run_benchmark(args, out)

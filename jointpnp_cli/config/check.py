@@ -23,6 +23,7 @@ CHOICES: dict[str, tuple[str, ...]] = {
     "perception.frame_yaw": ("min_area", "world"),
     "grasp.train.class_weight": ("balanced", "none"),
     "pipeline.video": ("none", "failures", "all"),
+    "pipeline.pictures": ("none", "final", "all"),
 }
 
 

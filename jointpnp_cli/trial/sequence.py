@@ -33,7 +33,7 @@ from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.sim.world import World
 from jointpnp_cli.trial.record import FailureStage, Trial, TrialRecord, TrialStatus
-from jointpnp_cli.trial.stages import plan_to_outcome, sense_step, with_times
+from jointpnp_cli.trial.stages import plan_to_outcome, sense_step, wants_picture, with_times
 from jointpnp_cli.viz.scene import render_scene
 
 SUMMED = ("iterations", "knocked_over", "plans_tried")
@@ -181,6 +181,6 @@ def _summarise(world: World, picks: list[str], cfg: Config, out_dir: Path | None
     result.record = sequence_record(result.record, [s.record for s in result.steps], len(picks))
     for s in result.steps:
         result.files += s.files
-    if out_dir is not None:
+    if out_dir is not None and wants_picture(cfg, "final.png"):
         result.files.append(render_scene(world, cfg, out_dir / "final.png"))
         result.files += write_strip([s.files for s in result.steps], out_dir / "strip.png")

@@ -92,7 +92,7 @@ def plan_to_outcome(
             result.record, status=TrialStatus.MOTION_FAILED, failure_stage=FailureStage.MOTION, failure_reason=reason
         )
         return
-    if out_dir is not None:
+    if out_dir is not None and wants_picture(cfg, "grasp.png"):
         with timed(times, "render"):
             result.files += render_plan(world, chosen, cfg, out_dir)
     _execute(world, scene, request, obs, chosen, cfg, out_dir, result, times, around, placed)
@@ -218,8 +218,14 @@ def with_times(record: TrialRecord, times: dict[str, float]) -> TrialRecord:
                    total_time_s=t("total"))  # fmt: skip
 
 
+def wants_picture(cfg: Config, name: str) -> bool:
+    """Whether ``pipeline.pictures`` asks for picture ``name``: ``all``, or ``final`` and it is ``final.png``."""
+    return cfg.pipeline.pictures == "all" or (cfg.pipeline.pictures == "final" and name == "final.png")
+
+
 def picture(world: World, cfg: Config, out_dir: Path | None, name: str, result: Trial, times: dict[str, float]) -> None:
-    if out_dir is None:
+    """Render ``name`` into ``out_dir`` when there is one and ``pipeline.pictures`` asks for it."""
+    if out_dir is None or not wants_picture(cfg, name):
         return
     with timed(times, "render"):
         result.files.append(render_scene(world, cfg, out_dir / name))

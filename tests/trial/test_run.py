@@ -66,3 +66,14 @@ def test_no_motion_is_a_typed_failure_after_every_plan_was_tried(tmp_path: Path)
     saved = json.loads((tmp_path / "outcome.json").read_text())
     assert saved["status"] == "motion_failed" and saved["motion_failures"][0]["reason"] == "start_in_collision"
     assert (tmp_path / "scene.png").exists() and (tmp_path / "plan.json").exists()
+
+
+def test_pipeline_pictures_chooses_the_pngs_a_trial_renders() -> None:
+    from jointpnp_cli.trial.stages import wants_picture
+
+    def wanted(setting: str) -> list[str]:
+        return [n for n in PICTURES if wants_picture(compose([f"pipeline.pictures={setting}"]), n)]
+
+    assert wanted("all") == list(PICTURES)
+    assert wanted("final") == ["final.png"]
+    assert wanted("none") == []

@@ -71,6 +71,7 @@ class PipelineConfig:
     """One trial: plan → motion → execution → outcome."""
 
     motion_retries: int = 3  # feasible plans tried (best first) when motion planning fails for one
+    pictures: str = "all"  # all | final | none: a trial's PNGs (scene, grasp, place, final; each ≈ 0.6 s to render)
     video: str = "none"  # none | failures | all: a trial writes execution.mp4 (failures: only when not placed)
     video_fps: float = 10.0  # frames per simulated second
     video_width: int = 480  # px (the render camera of sim.render, at this size)
