@@ -98,7 +98,6 @@ RANGES: dict[str, Range] = {
     "sim.render.width": COUNT, "sim.render.height": COUNT,
     "sim.render.fov_deg": Range(1.0, 179.0, True, True, DEG), "sim.render.point_size": _pos("pixels"),
     "sim.physics.time_step": Range(0.0, 0.05, lo_open=True, unit=S), "sim.physics.solver_iterations": COUNT,
-    "sim.physics.free_solver_iterations": COUNT,
     "sim.physics.object_friction": _nonneg(), "sim.physics.hand_friction": _nonneg(),
     "sim.physics.spinning_friction": _nonneg(M), "sim.physics.contact_stiffness": _pos("N/m"),
     "sim.physics.contact_damping": _nonneg("N·s/m"), "sim.physics.table_friction": _nonneg(),

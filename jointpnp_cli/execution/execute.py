@@ -66,7 +66,6 @@ UNLOAD_STEP = 0.0005  # m of palm travel per step of backing off a pressed place
 UNLOAD_FACTOR = 1.2  # the support may push with this × the object's weight (the hand no longer presses)
 CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
 FREE_PHASES = frozenset({"to_pregrasp", "to_home"})  # the hand carries nothing: at execution.free_joint_speed
-QUIET_PHASE = "to_pregrasp"  # every object at rest on its table (settled before): physics.free_solver_iterations
 
 
 @dataclass(frozen=True)
@@ -135,9 +134,6 @@ class _Runner:
         self.body = self.world.body_ids[self.pick]
         self.q_cmd = self.world.arm_q()
         self._current: _Phase | None = None
-        physics = self.world.cfg.sim.physics
-        self.iterations = self.full_iterations = physics.solver_iterations
-        self.free_iterations = physics.free_solver_iterations
 
     # -- stepping
 
@@ -165,16 +161,6 @@ class _Runner:
                 self.stop_reason = "exploded"  # the physics blew up: stop and let the judge say so
         if self.hook is not None and self.step_count % self.hook_every == 0:
             self.hook(StepInfo(ph.name, self.step_count, self.step_count * self.dt, self.world, self.hand))
-
-    def solver(self, iterations: int) -> None:
-        """Set the physics solver's iterations per step (PyBullet keeps them until changed)."""
-        if iterations != self.iterations:
-            self.client.setPhysicsEngineParameter(numSolverIterations=iterations)
-            self.iterations = iterations
-
-    def robot_touches(self) -> bool:
-        """Whether any link of the robot touched anything in the last step."""
-        return bool(self.client.getContactPoints(bodyA=self.robot))
 
     def begin(self, name: str) -> None:
         self._current = _Phase(name, time.perf_counter())
@@ -225,10 +211,7 @@ class _Runner:
         free = name in FREE_PHASES
         targets, velocities = sample_segment(seg, self.ex, self.dt, self.ex.free_joint_speed if free else None)
         carry = name in CARRY_PHASES
-        quiet = name == QUIET_PHASE
         for k in range(len(targets)):
-            if quiet:  # fewer solver iterations while the robot touches nothing (objects only rest on tables then)
-                self.solver(self.full_iterations if self.robot_touches() else self.free_iterations)
             self.command(targets[k], velocities[k])
             self.step()
             if carry and (k + 1) % self.ex.check_every == 0 and self.lost():
@@ -239,7 +222,6 @@ class _Runner:
                 self.command(self.world.arm_q(), np.zeros(7))
                 self.end()
                 return True
-        self.solver(self.full_iterations)
         ok = not self.stop_reason and self._reached(seg.end)
         self.end()
         return ok

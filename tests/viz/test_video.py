@@ -28,10 +28,13 @@ def test_a_short_video_is_written_and_reads_back(tmp_path: Path) -> None:
         for step in range(0, 240, 8):  # 1 simulated second, the hook every 8th step as in execute()
             world.client.stepSimulation()
             rec.hook(StepInfo("settle", step, step * dt, world, hand))
-    assert len(rec.frames) == 10 and set(rec.phases) == {"settle"}
-    assert rec.frames[0].shape == (160, 208, 3)  # padded to multiples of 16 for H.264
-    assert not np.array_equal(rec.frames[0], np.zeros_like(rec.frames[0]))  # the scene, not black
-    path = rec.write(tmp_path / "execution.mp4")
+        poses = world.object_poses()
+        frames = rec.render()  # drawn from the snapshots afterwards; the world is left as it was
+        assert all(np.array_equal(poses[n].position, p.position) for n, p in world.object_poses().items())
+        path = rec.write(tmp_path / "execution.mp4")
+    assert len(frames) == 10 and set(rec.phases) == {"settle"}
+    assert frames[0].shape == (160, 208, 3)  # padded to multiples of 16 for H.264
+    assert not np.array_equal(frames[0], np.zeros_like(frames[0]))  # the scene, not black
     assert path is not None and path.stat().st_size > 1000
     assert read_video(path) == (10, (160, 208))
     assert VideoRecorder(cfg).write(tmp_path / "empty.mp4") is None

@@ -40,8 +40,6 @@ class PhysicsConfig:
 
     time_step: float = 1.0 / 240.0
     solver_iterations: int = 150
-    free_solver_iterations: int = 40  # while the robot touches nothing on its way to the pregrasp or home (execution):
-    # only objects resting on their tables are in contact then; any robot contact brings back solver_iterations
     gravity: float = -9.81
     object_friction: float = 1.5
     hand_friction: float = 1.5
