@@ -65,7 +65,6 @@ GUARD_EVERY = 4  # physics steps between the guarded descent's support checks (6
 UNLOAD_STEP = 0.0005  # m of palm travel per step of backing off a pressed placement
 UNLOAD_FACTOR = 1.2  # the support may push with this × the object's weight (the hand no longer presses)
 CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
-FREE_PHASES = frozenset({"to_pregrasp", "to_home"})  # the hand carries nothing: at execution.free_joint_speed
 
 
 @dataclass(frozen=True)
@@ -208,8 +207,7 @@ class _Runner:
         """Execute ``seg`` as phase ``name``; False when the motion must stop (lost object, blocked arm). ``guarded``
         (the descent): stop where the carried object comes to rest on something, so that it is not pressed on."""
         self.begin(name)
-        free = name in FREE_PHASES
-        targets, velocities = sample_segment(seg, self.ex, self.dt, self.ex.free_joint_speed if free else None)
+        targets, velocities = sample_segment(seg, self.ex, self.dt)
         carry = name in CARRY_PHASES
         for k in range(len(targets)):
             self.command(targets[k], velocities[k])

@@ -23,15 +23,14 @@ MIN_SEGMENT_S = 0.05  # s: the shortest segment duration (a single-waypoint segm
 MIN_JERK_PEAK = 1.875  # peak speed of a min-jerk profile / its mean speed
 
 
-def segment_duration(seg: Segment, ex: ExecutionConfig, joint_speed: float | None = None) -> float:
-    """Seconds to execute ``seg`` before the velocity-limit check (see the module docstring); 0 for one waypoint.
-    ``joint_speed`` (rad/s) replaces ``ex.joint_speed`` for a free segment (the arm carrying nothing)."""
+def segment_duration(seg: Segment, ex: ExecutionConfig) -> float:
+    """Seconds to execute ``seg`` before the velocity-limit check (see the module docstring); 0 for one waypoint."""
     if len(seg.q) < 2:
         return 0.0
     if seg.straight and seg.length_m is not None:
         return max(seg.length_m / ex.straight_speed, MIN_SEGMENT_S)
     joint_len = float(np.abs(np.diff(seg.q, axis=0)).max(axis=1).sum())  # rad, the fastest joint's travel
-    return max(MIN_JERK_PEAK * joint_len / (joint_speed or ex.joint_speed), MIN_SEGMENT_S)
+    return max(MIN_JERK_PEAK * joint_len / ex.joint_speed, MIN_SEGMENT_S)
 
 
 def _path_parameter(seg: Segment) -> np.ndarray:
@@ -44,13 +43,10 @@ def _path_parameter(seg: Segment) -> np.ndarray:
     return u / u[-1] if u[-1] > 0 else np.linspace(0.0, 1.0, len(u))
 
 
-def sample_segment(
-    seg: Segment, ex: ExecutionConfig, dt: float, joint_speed: float | None = None
-) -> tuple[np.ndarray, np.ndarray]:
+def sample_segment(seg: Segment, ex: ExecutionConfig, dt: float) -> tuple[np.ndarray, np.ndarray]:
     """Joint targets ``(n, 7)`` rad and velocities ``(n, 7)`` rad/s, one per physics step of ``dt`` s, of ``seg``
-    (the last target is the segment's end). Empty arrays for a one-waypoint segment. ``joint_speed``: as in
-    :func:`segment_duration`."""
-    duration = segment_duration(seg, ex, joint_speed)
+    (the last target is the segment's end). Empty arrays for a one-waypoint segment."""
+    duration = segment_duration(seg, ex)
     if duration == 0.0:
         return np.zeros((0, 7)), np.zeros((0, 7))
     u = _path_parameter(seg)

@@ -172,8 +172,6 @@ def test_segment_timing_free_and_straight(cfg: Config) -> None:
     assert sample_segment(Segment("still", q[:1]), ex, dt)[0].shape == (0, 7)
     fast = Segment("fast", q, straight=True, length_m=0.001)  # 0.8 rad in 0.05 s: slowed to the URDF limits
     assert np.abs(sample_segment(fast, ex, dt)[1]).max(axis=0)[0] <= np.radians(98) * 1.001
-    unloaded = sample_segment(free, ex, dt, ex.free_joint_speed)[1]  # to_pregrasp / to_home: carrying nothing
-    assert np.abs(unloaded).max() == pytest.approx(ex.free_joint_speed, rel=0.01)
 
 
 def test_tilt_and_region_distance() -> None:

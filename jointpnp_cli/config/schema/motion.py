@@ -37,8 +37,6 @@ class ExecutionConfig:
 
     joint_speed: float = 0.4  # rad/s peak of the fastest joint (the paper: MoveIt velocity scaling 0.2, ≈ 0.3 rad/s);
     # at 0.8 a fingertip top grasp of a tall 0.5 kg box swung 19° in the hand during the transfer and fell over
-    free_joint_speed: float = 0.8  # rad/s peak of the fastest joint while the hand carries nothing and is away from
-    # the objects (to_pregrasp, to_home): the swing of joint_speed's comment needs a carried object
     straight_speed: float = 0.05  # m/s along straight segments (approach, lift, descent, retract)
     arm_force_scale: float = 1.0  # × the URDF torque limits as motor forces
     position_gain: float = 0.3
