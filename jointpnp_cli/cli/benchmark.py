@@ -37,7 +37,9 @@ def benchmark(
     ] = None,
     pictures: Annotated[
         str | None,
-        typer.Option(help="PNGs per trial: none (default), final (final.png) or all (pipeline.pictures)"),
+        typer.Option(
+            help="PNGs per trial: final (default: final.png, the report's thumbnail), all or none (pipeline.pictures)"
+        ),
     ] = None,
     trial_fn: Annotated[str | None, typer.Option(hidden=True, help="module:function of the trial (tests)")] = None,
     overrides: Overrides = None,
@@ -51,7 +53,7 @@ def benchmark(
 
     quiet_pybullet()
     videos = () if resume is not None and video is None else (f"pipeline.video={video or 'failures'}",)
-    pngs = () if resume is not None and pictures is None else (f"pipeline.pictures={pictures or 'none'}",)
+    pngs = () if resume is not None and pictures is None else (f"pipeline.pictures={pictures or 'final'}",)
     args = BenchmarkArgs(
         suite, method, n_scenes, repeats, workers, scheduler, out_dir, resume, timeout, trial_fn,
         (*videos, *pngs, *(overrides or ())), tuple(Path(p) for p in (scenes or "").split(",") if p.strip()),
