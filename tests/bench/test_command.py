@@ -55,6 +55,7 @@ def test_a_folder_of_scene_files_through_dask_writes_every_file_resumes_and_repl
         trial = run / "trials" / f"{r['scene']}__{r['method']}__{r['repeat']}"
         outcome = json.loads((trial / "outcome.json").read_text())
         assert outcome["status"] == r["status"] and (trial / "plan.json").exists()
+        assert (trial / "final.png").exists() and not (trial / "grasp.png").exists()  # --pictures final (default)
     assert "git_commit" in json.dumps(json.loads((run / "manifest.json").read_text()))
 
     again = runner.invoke(app, ["benchmark", "--resume", str(run), "--workers", "2"])
