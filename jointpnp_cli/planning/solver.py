@@ -31,7 +31,6 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
-from typing import Protocol, runtime_checkable
 
 import numpy as np
 import torch
@@ -39,8 +38,7 @@ from scipy.optimize import Bounds, minimize
 
 from jointpnp_cli.config.schema.planning import SolverConfig
 from jointpnp_cli.planning.lockstep import Lockstep
-
-Terms = dict[str, torch.Tensor]
+from jointpnp_cli.planning.merit import Eval, Problem, Request, Terms, evaluate_batch, terms_at
 
 
 class SolveStatus(StrEnum):
@@ -51,25 +49,6 @@ class SolveStatus(StrEnum):
     NO_INIT = "no_init"
     NAN = "nan"
     ERROR = "error"
-
-
-@runtime_checkable
-class Problem(Protocol):
-    """A problem of named terms, batched over ``x (B, n)`` float64 (any device).
-
-    ``bounds``: ``(lower, upper)`` arrays ``(n,)`` (±inf allowed). ``cost_terms(x)``: name → ``(B,)``, summed into
-    f. ``constraint_terms(x)``: name → ``(B, m)`` (or ``(B,)``) values of g ≤ 0. ``equality_terms(x)``: name →
-    ``(B, p)`` values of h = 0 (``{}`` if none). Term names and sizes must not change between calls.
-    """
-
-    @property
-    def bounds(self) -> tuple[np.ndarray, np.ndarray]: ...
-
-    def cost_terms(self, x: torch.Tensor) -> Terms: ...
-
-    def constraint_terms(self, x: torch.Tensor) -> Terms: ...
-
-    def equality_terms(self, x: torch.Tensor) -> Terms: ...
 
 
 @dataclass(frozen=True)
@@ -147,31 +126,8 @@ class _Pruned(Exception):
     """The response to an evaluation request of a dominated init (see ``prune_margin``): its run stops."""
 
 
-@dataclass(frozen=True)
-class _Request:
-    """One merit evaluation for run ``run`` at ``x (n,)`` with multipliers ``lam (m,)``, ``nu (p,)`` (None: zeros)
-    and penalty."""
-
-    run: int
-    x: np.ndarray
-    lam: np.ndarray | None
-    nu: np.ndarray | None
-    mu: float
-
-
-@dataclass(frozen=True)
-class _Eval:
-    """Merit value and gradient ``(n,)`` at a request's x, with f, g ``(m,)`` and h ``(p,)`` there."""
-
-    merit: float
-    grad: np.ndarray
-    f: float
-    g: np.ndarray
-    h: np.ndarray
-
-
-Evaluate = Callable[[_Request], _Eval]
-Batch = Callable[[Sequence[_Request]], list[_Eval | BaseException]]
+Evaluate = Callable[[Request], Eval]
+Batch = Callable[[Sequence[Request]], list[Eval | BaseException]]
 
 
 # ----------------------------------------------------------------------------- public API
@@ -199,10 +155,10 @@ def solve_each(
     runs = [_Run(k, np.clip(row, lower, upper), mu=cfg.mu0) for k, row in enumerate(x0)]
     dev = torch.device(device)
 
-    def batch(requests: Sequence[_Request]) -> list[_Eval | BaseException]:
+    def batch(requests: Sequence[Request]) -> list[Eval | BaseException]:
         pruned = [_dominated(runs[q.run], runs, cfg) for q in requests]
         live = [q for q, p in zip(requests, pruned, strict=True) if not p]
-        evals = iter(_evaluate_batch(problem, live, dev) if live else [])
+        evals = iter(evaluate_batch(problem, live, dev) if live else [])
         return [_Pruned() if p else next(evals) for p in pruned]
 
     if cfg.batched and len(runs) > 1:
@@ -213,7 +169,7 @@ def solve_each(
     return [_result(problem, r, cfg, dev) for r in runs]
 
 
-def _raised(out: _Eval | BaseException) -> _Eval:
+def _raised(out: Eval | BaseException) -> Eval:
     if isinstance(out, BaseException):
         raise out
     return out
@@ -256,7 +212,7 @@ def best_result(results: Sequence[SolveResult]) -> SolveResult:
 
 def _solve_lockstep(problem: Problem, runs: list[_Run], cfg: SolverConfig, batch: Batch) -> None:
     """Each run in its own thread; their evaluations are gathered into one batched torch pass per round."""
-    lock: Lockstep[_Request, _Eval] = Lockstep(batch, len(runs))
+    lock: Lockstep[Request, Eval] = Lockstep(batch, len(runs))
 
     def client(r: _Run) -> None:
         try:
@@ -286,7 +242,7 @@ def _solve_guarded(problem: Problem, r: _Run, cfg: SolverConfig, evaluate: Evalu
 
 def _solve_run(problem: Problem, r: _Run, cfg: SolverConfig, evaluate: Evaluate) -> None:
     """The AL outer loop of one initialisation, updating ``r`` in place."""
-    e = evaluate(_Request(r.index, r.x, None, None, r.mu))
+    e = evaluate(Request(r.index, r.x, None, None, r.mu))
     r.lam, r.nu, r.evals = np.zeros(e.g.size), np.zeros(e.h.size), r.evals + 1
     r.f, r.violation = e.f, _violation(e.g, e.h)
     lower, upper = problem.bounds
@@ -298,7 +254,7 @@ def _solve_run(problem: Problem, r: _Run, cfg: SolverConfig, evaluate: Evaluate)
         r.done = r.done or r.outer >= cfg.outer_iters or not np.isfinite(r.f)
 
 
-def _update(r: _Run, e: _Eval, dx: float, cfg: SolverConfig) -> None:
+def _update(r: _Run, e: Eval, dx: float, cfg: SolverConfig) -> None:
     """Multiplier and penalty update after an inner solve (``e`` at the new x); sets ``done`` when converged."""
     violation = _violation(e.g, e.h)
     r.lam = np.clip(r.lam + r.mu * e.g, 0.0, cfg.lambda_max)
@@ -319,12 +275,12 @@ def _violation(g: np.ndarray, h: np.ndarray) -> float:
 # ----------------------------------------------------------------------------- inner solve
 
 
-def _inner(r: _Run, lower: np.ndarray, upper: np.ndarray, cfg: SolverConfig, evaluate: Evaluate) -> _Eval:
+def _inner(r: _Run, lower: np.ndarray, upper: np.ndarray, cfg: SolverConfig, evaluate: Evaluate) -> Eval:
     """One L-BFGS-B solve of the merit at ``r``'s multipliers; moves ``r.x``; returns the evaluation there."""
-    last: list[tuple[np.ndarray, _Eval]] = []
+    last: list[tuple[np.ndarray, Eval]] = []
 
     def fun(x: np.ndarray) -> tuple[float, np.ndarray]:
-        e = evaluate(_Request(r.index, x.copy(), r.lam, r.nu, r.mu))
+        e = evaluate(Request(r.index, x.copy(), r.lam, r.nu, r.mu))
         r.evals += 1
         last[:] = [(x.copy(), e)]
         if not (np.isfinite(e.merit) and np.all(np.isfinite(e.grad))):
@@ -338,52 +294,7 @@ def _inner(r: _Run, lower: np.ndarray, upper: np.ndarray, cfg: SolverConfig, eva
     if last and np.array_equal(last[0][0], r.x):
         return last[0][1]
     r.evals += 1
-    return evaluate(_Request(r.index, r.x, r.lam, r.nu, r.mu))
-
-
-def _evaluate_batch(problem: Problem, requests: Sequence[_Request], device: torch.device) -> list[_Eval]:
-    """One torch pass: the merits of ``requests`` (independent rows of one batch) and their gradients."""
-    x = torch.as_tensor(np.stack([q.x for q in requests]), dtype=torch.float64, device=device).requires_grad_(True)
-    with torch.enable_grad():  # grad mode is per thread, and a caller may hold no_grad
-        costs, cons, eqs = _terms(problem, x)
-        f, g, h = _sum(costs, x), _cat(cons, x), _cat(eqs, x)
-        lam = _rows([q.lam for q in requests], g)
-        nu = _rows([q.nu for q in requests], h)
-        mu = g.new_tensor([q.mu for q in requests])
-        shifted = torch.relu(lam + mu[:, None] * g)
-        merit = f + (shifted * shifted - lam * lam).sum(1) / (2.0 * mu) + (nu * h).sum(1) + 0.5 * mu * (h * h).sum(1)
-        (grad,) = torch.autograd.grad(merit.sum(), x, allow_unused=True, materialize_grads=True)
-    out = [t.detach().cpu().numpy().astype(np.float64) for t in (merit, grad, f, g, h)]
-    return [_Eval(float(out[0][k]), out[1][k], float(out[2][k]), out[3][k], out[4][k]) for k in range(len(requests))]
-
-
-def _rows(values: list[np.ndarray | None], like: torch.Tensor) -> torch.Tensor:
-    """Multipliers ``(B, m)`` as a tensor like ``like``; None rows are zeros; a size mismatch is an error."""
-    m = like.shape[1]
-    rows = [np.zeros(m) if v is None else v for v in values]
-    if any(len(v) != m for v in rows):
-        raise ValueError(f"constraint terms changed size between evaluations (now {m} values)")
-    return like.new_tensor(np.stack(rows)) if rows else like.new_zeros(0, m)
-
-
-# ----------------------------------------------------------------------------- evaluation helpers
-
-
-def _terms(problem: Problem, x: torch.Tensor) -> tuple[Terms, Terms, Terms]:
-    """The three term dicts at ``x (B, n)``, each value reshaped to ``(B,)`` (costs) or ``(B, m)``."""
-    b = x.shape[0]
-    costs = {k: v.reshape(b) for k, v in problem.cost_terms(x).items()}
-    cons = {k: v.reshape(b, -1) for k, v in problem.constraint_terms(x).items()}
-    eqs = {k: v.reshape(b, -1) for k, v in problem.equality_terms(x).items()}
-    return costs, cons, eqs
-
-
-def _sum(terms: Terms, x: torch.Tensor) -> torch.Tensor:
-    return torch.stack(list(terms.values()), 0).sum(0) if terms else x.new_zeros(x.shape[0])
-
-
-def _cat(terms: Terms, x: torch.Tensor) -> torch.Tensor:
-    return torch.cat(list(terms.values()), 1) if terms else x.new_zeros(x.shape[0], 0)
+    return evaluate(Request(r.index, r.x, r.lam, r.nu, r.mu))
 
 
 def _result(problem: Problem, r: _Run, cfg: SolverConfig, device: torch.device) -> SolveResult:
@@ -399,7 +310,7 @@ def _result(problem: Problem, r: _Run, cfg: SolverConfig, device: torch.device) 
     multipliers: dict[str, np.ndarray] = {}
     try:
         with torch.no_grad():
-            costs, cons, eqs = _terms(problem, torch.as_tensor(r.x[None], dtype=torch.float64, device=device))
+            costs, cons, eqs = terms_at(problem, torch.as_tensor(r.x[None], dtype=torch.float64, device=device))
     except Exception as exc:  # as in _solve_guarded
         r.error = r.error or f"{type(exc).__name__}: {exc}"
     if r.error:
