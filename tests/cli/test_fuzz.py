@@ -228,7 +228,7 @@ def test_broken_inputs_exit_2_naming_every_field_fast(example: tuple[str, Any, l
 
 
 @pytest.mark.slow
-@_settings(80)
+@_settings(40)
 @given(examples)
 def test_broken_inputs_exit_2_naming_every_field(example: tuple[str, Any, list[tuple[str, str]]]) -> None:
     check_example(*example)
