@@ -70,6 +70,7 @@ robot:
   - -5.0
 scenes:
   seed: 2024
+  benchmark_scenes: 100
   unreachable_target:
     n_scenes: 30
     clutter_levels:
@@ -100,10 +101,10 @@ scenes:
     - 0.02
     - 0.05
   inline:
-    n_scenes: 1
+    n_scenes: 5
     n_objects: 4
   stack:
-    n_scenes: 1
+    n_scenes: 5
     n_objects: 5
 grasp:
   model:
@@ -173,7 +174,7 @@ grasp:
     eval_poses: 2
     grasps_per_pose: 24
     workers: 2
-    solver_iterations: 100
+    solver_iterations: 150
     pose_attempts: 4
     drop_settle_s: 2.0
     pick_radius:
@@ -206,6 +207,9 @@ grasp:
     shake_amplitude: 0.01
     shake_hz: 3.0
     hold_s: 0.2
+    transport_yaw: 0.8
+    transport_s: 2.0
+    transport_tilt_deg: 10.0
     success_lift: 0.05
     min_finger_contacts: 2
 planning:
@@ -218,12 +222,13 @@ planning:
     mu_max: 100000000.0
     lambda_max: 100000000.0
     tol: 0.001
-    ftol: 0.001
+    ftol: 0.01
     xtol: 0.001
     stall_iters: 3
     inner_gtol: 1.0e-05
     inner_ftol: 1.0e-06
     memory: 20
+    prune_margin: 0.1
     batched: true
   method: joint
   w_grasp: 1.0
@@ -231,6 +236,8 @@ planning:
   w_joint_reg: 0.0
   object_clearance: 0.015
   hand_clearance: 0.025
+  release_clearance: 0.01
+  release_samples: 2
   palm_clearance: 0.02
   finger_clearance: 0.0
   clutter_clearance: 0.01
@@ -238,6 +245,7 @@ planning:
   finger_table_clearance: -0.02
   rest_band: 0.02
   upright_tol_deg: 2.0
+  stack_tol: 0.01
   temperature: 0.003
   joint_margin: 0.05
   object_points: 160
@@ -262,9 +270,10 @@ planning:
   threads: 1
 motion:
   planner: RRTConnect
-  time_limit: 5.0
-  constrained_time_limit: 5.0
-  simplify_time: 0.5
+  max_checks: 60000
+  constrained_max_checks: 15000
+  simplify_checks: 3000
+  time_limit: 120.0
   check_resolution: 0.002
   recheck_step: 0.01
   margin: 0.005
@@ -306,3 +315,7 @@ outcome:
   height_tol: 0.02
 pipeline:
   motion_retries: 3
+  video: none
+  video_fps: 10.0
+  video_width: 480
+  video_height: 360
