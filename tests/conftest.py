@@ -6,8 +6,12 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
+# isort: off
+import jointpnp_cli  # noqa: F401  (first: it pins numpy's and torch's arithmetic before torch loads numpy)
 import pytest
 import torch
+
+# isort: on
 
 from jointpnp_cli.robot.kinematics import ArmKinematics
 

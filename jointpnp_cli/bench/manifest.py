@@ -88,11 +88,16 @@ def versions() -> dict[str, str]:
 
 
 def host() -> dict[str, Any]:
+    """The machine; ``numerics_pinned``: numpy ran its AVX2 loops (``jointpnp_cli/__init__.py``), so the rows
+    repeat on any x86-64 machine with AVX2."""
+    import jointpnp_cli
+
     return {
         "hostname": socket.gethostname(),
         "platform": platform.platform(),
         "cpus": os.cpu_count(),
         "machine": platform.machine(),
+        "numerics_pinned": jointpnp_cli.numerics_pinned(),
     }
 
 

@@ -21,6 +21,7 @@ from jointpnp_cli.bench.aggregate import (
     sequence_suites,
 )
 from jointpnp_cli.bench.paper import PAPER, PaperMethod, PaperSuite
+from jointpnp_cli.bench.registration import ErrorSpread, RegistrationSummary, registration_summaries
 from jointpnp_cli.bench.stats import Spread, wilson_interval
 from jointpnp_cli.bench.trials_csv import TrialTable
 from jointpnp_cli.trial.record import TrialRecord
@@ -180,6 +181,30 @@ def _per_step(summaries: list[MethodSummary]) -> list[str]:
     return ["### Per step", "", *table(header, rows), "", STEP_NOTE, ""]
 
 
+REGISTRATION_NOTE = (
+    "After step k the next sensing registers the object placed at step k to its fresh cloud (ICP); accepted: "
+    "the ICP result passed its fitness test (else the planned motion was kept). Errors against the true body "
+    "motion, which only the report reads: centre distance, rotation angle and ADD-S, median / p95 / max."
+)
+
+
+def _registration(summaries: list[RegistrationSummary]) -> list[str]:
+    if not summaries:
+        return []
+
+    def mm(e: ErrorSpread) -> str:
+        return f"{1000 * e.median:.2f} / {1000 * e.p95:.2f} / {1000 * e.max:.2f}" if e.n else NO
+
+    rows = [
+        [r.method, str(r.step), str(r.n), str(r.accepted), mm(r.centre),
+         f"{r.angle.median:.2f} / {r.angle.p95:.2f} / {r.angle.max:.2f}" if r.angle.n else NO, mm(r.adds)]
+        for r in summaries
+    ]  # fmt: skip
+    header = ["method", "after step", "registrations", "accepted", "centre error (mm)", "angle error (°)",
+              "ADD-S (mm)"]  # fmt: skip
+    return ["### Tracking: registration of each placed object", "", *table(header, rows), "", REGISTRATION_NOTE, ""]
+
+
 def _step_failures(suite: str, failures: Counter[tuple[str, str, int, str, str, str]]) -> list[str]:
     mine = {k[1:]: n for k, n in failures.items() if k[0] == suite}
     rank = {m: i for i, m in enumerate(ordered([k[0] for k in mine]))}
@@ -247,6 +272,7 @@ def summary_markdown(
     lines = _header(run_dir, records, manifest)
     releases = release_summaries(records.records)
     sequences = sequence_suites(summaries)
+    registrations = registration_summaries(run_dir, records.records) if sequences else []
     for suite in dict.fromkeys(s.suite for s in summaries):
         mine = [s for s in summaries if s.suite == suite]
         paper = PAPER.get(suite)
@@ -254,6 +280,7 @@ def summary_markdown(
         lines += _success(mine, paper)
         if suite in sequences:
             lines += _per_step(mine) + _step_failures(suite, step_failures)
+            lines += _registration([r for r in registrations if r.suite == suite])
         lines += _times(mine, paper) + _release([r for r in releases if r.suite == suite])
         lines += _paired([p for p in paired if p.suite == suite])
         lines += _failures(run_dir, suite, failures, failure_examples(records.records))
