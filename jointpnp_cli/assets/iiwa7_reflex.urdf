@@ -14,7 +14,7 @@
   <joint name="iiwa_joint_1" type="revolute">
     <parent link="iiwa_link_0"/><child link="iiwa_link_1"/><origin xyz="0 0 0.15" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.96705972839" upper="2.96705972839" effort="176" velocity="1.71042266695"/>
+    <limit lower="-2.9670597283903604" upper="2.9670597283903604" effort="176" velocity="1.71042266695"/>
   </joint>
   <link name="iiwa_link_2">
     <inertial><origin xyz="0 0 0.105" rpy="0 0 0"/><mass value="3.48"/><inertia ixx="0.01646475" ixy="0" ixz="0" iyy="0.01646475" iyz="0" izz="0.0073515"/></inertial>
@@ -26,7 +26,7 @@
   <joint name="iiwa_joint_2" type="revolute">
     <parent link="iiwa_link_1"/><child link="iiwa_link_2"/><origin xyz="0 0 0.19" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.09439510239" upper="2.09439510239" effort="176" velocity="1.71042266695"/>
+    <limit lower="-2.0943951023931953" upper="2.0943951023931953" effort="176" velocity="1.71042266695"/>
   </joint>
   <link name="iiwa_link_3">
     <inertial><origin xyz="0 0 0.095" rpy="0 0 0"/><mass value="4.06"/><inertia ixx="0.0158678333333" ixy="0" ixz="0" iyy="0.0158678333333" iyz="0" izz="0.007308"/></inertial>
@@ -36,7 +36,7 @@
   <joint name="iiwa_joint_3" type="revolute">
     <parent link="iiwa_link_2"/><child link="iiwa_link_3"/><origin xyz="0 0 0.21" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.96705972839" upper="2.96705972839" effort="110" velocity="1.74532925199"/>
+    <limit lower="-2.9670597283903604" upper="2.9670597283903604" effort="110" velocity="1.74532925199"/>
   </joint>
   <link name="iiwa_link_4">
     <inertial><origin xyz="0 0 0.105" rpy="0 0 0"/><mass value="3.48"/><inertia ixx="0.015921" ixy="0" ixz="0" iyy="0.015921" iyz="0" izz="0.006264"/></inertial>
@@ -48,7 +48,7 @@
   <joint name="iiwa_joint_4" type="revolute">
     <parent link="iiwa_link_3"/><child link="iiwa_link_4"/><origin xyz="0 0 0.19" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-2.09439510239" upper="2.09439510239" effort="110" velocity="2.26892802759"/>
+    <limit lower="-2.0943951023931953" upper="2.0943951023931953" effort="110" velocity="2.26892802759"/>
   </joint>
   <link name="iiwa_link_5">
     <inertial><origin xyz="0 0 0.095" rpy="0 0 0"/><mass value="2.16"/><inertia ixx="0.0081315" ixy="0" ixz="0" iyy="0.0081315" iyz="0" izz="0.003267"/></inertial>
@@ -58,7 +58,7 @@
   <joint name="iiwa_joint_5" type="revolute">
     <parent link="iiwa_link_4"/><child link="iiwa_link_5"/><origin xyz="0 0 0.21" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.96705972839" upper="2.96705972839" effort="110" velocity="2.44346095279"/>
+    <limit lower="-2.9670597283903604" upper="2.9670597283903604" effort="110" velocity="2.44346095279"/>
   </joint>
   <link name="iiwa_link_6">
     <inertial><origin xyz="0 0 0.0405" rpy="0 0 0"/><mass value="2.35"/><inertia ixx="0.0027536125" ixy="0" ixz="0" iyy="0.0027536125" iyz="0" izz="0.0029375"/></inertial>
@@ -70,7 +70,7 @@
   <joint name="iiwa_joint_6" type="revolute">
     <parent link="iiwa_link_5"/><child link="iiwa_link_6"/><origin xyz="0 0 0.19" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-2.09439510239" upper="2.09439510239" effort="40" velocity="3.14159265359"/>
+    <limit lower="-2.0943951023931953" upper="2.0943951023931953" effort="40" velocity="3.14159265359"/>
   </joint>
   <link name="iiwa_link_7">
     <inertial><origin xyz="0 0 0.0225" rpy="0 0 0"/><mass value="0.5"/><inertia ixx="0.000284375" ixy="0" ixz="0" iyy="0.000284375" iyz="0" izz="0.0004"/></inertial>
@@ -80,7 +80,7 @@
   <joint name="iiwa_joint_7" type="revolute">
     <parent link="iiwa_link_6"/><child link="iiwa_link_7"/><origin xyz="0 0 0.081" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.05432619099" upper="3.05432619099" effort="40" velocity="3.14159265359"/>
+    <limit lower="-3.0543261909900767" upper="3.0543261909900767" effort="40" velocity="3.14159265359"/>
   </joint>
   <link name="flange">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.0001"/><inertia ixx="1e-09" ixy="0" ixz="0" iyy="1e-09" iyz="0" izz="1e-09"/></inertial>
@@ -117,7 +117,7 @@
   <joint name="preshape_1" type="revolute">
     <parent link="shell"/><child link="swivel_1"/><origin xyz="0.0504 0.026 0.063" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="1.57079632679" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.5707963267948966" effort="5" velocity="2"/>
   </joint>
   <link name="proximal_link_1">
     <inertial><origin xyz="0.035 0 0" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="1.7e-06" ixy="0" ixz="0" iyy="1.346e-05" iyz="0" izz="1.274e-05"/></inertial>
@@ -129,7 +129,7 @@
   <joint name="proximal_1" type="revolute">
     <parent link="swivel_1"/><child link="proximal_link_1"/><origin xyz="0.01 0 0.0186" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="3.14159265359" effort="2" velocity="3.5"/>
+    <limit lower="0" upper="3.141592653589793" effort="2" velocity="3.5"/>
   </joint>
   <link name="distal_link_1">
     <inertial><origin xyz="0.02 0 0" rpy="0 0 0"/><mass value="0.01"/><inertia ixx="2.83333333333e-07" ixy="0" ixz="0" iyy="1.45333333333e-06" iyz="0" izz="1.49666666667e-06"/></inertial>
@@ -141,7 +141,7 @@
   <joint name="distal_1" type="revolute">
     <parent link="proximal_link_1"/><child link="distal_link_1"/><origin xyz="0.07 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.0471975512" effort="1" velocity="3.5"/>
+    <limit lower="0" upper="1.0471975511965976" effort="1" velocity="3.5"/>
   </joint>
   <link name="swivel_2">
     <inertial><origin xyz="0.005 0 0.006" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.74e-06" ixy="0" ixz="0" iyy="1.74e-06" iyz="0" izz="3e-06"/></inertial>
@@ -150,7 +150,7 @@
   <joint name="preshape_2" type="revolute">
     <parent link="shell"/><child link="swivel_2"/><origin xyz="0.0504 -0.026 0.063" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="0" upper="1.57079632679" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.5707963267948966" effort="5" velocity="2"/>
   </joint>
   <link name="proximal_link_2">
     <inertial><origin xyz="0.035 0 0" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="1.7e-06" ixy="0" ixz="0" iyy="1.346e-05" iyz="0" izz="1.274e-05"/></inertial>
@@ -162,7 +162,7 @@
   <joint name="proximal_2" type="revolute">
     <parent link="swivel_2"/><child link="proximal_link_2"/><origin xyz="0.01 0 0.0186" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="3.14159265359" effort="2" velocity="3.5"/>
+    <limit lower="0" upper="3.141592653589793" effort="2" velocity="3.5"/>
   </joint>
   <link name="distal_link_2">
     <inertial><origin xyz="0.02 0 0" rpy="0 0 0"/><mass value="0.01"/><inertia ixx="2.83333333333e-07" ixy="0" ixz="0" iyy="1.45333333333e-06" iyz="0" izz="1.49666666667e-06"/></inertial>
@@ -174,7 +174,7 @@
   <joint name="distal_2" type="revolute">
     <parent link="proximal_link_2"/><child link="distal_link_2"/><origin xyz="0.07 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.0471975512" effort="1" velocity="3.5"/>
+    <limit lower="0" upper="1.0471975511965976" effort="1" velocity="3.5"/>
   </joint>
   <link name="proximal_link_3">
     <inertial><origin xyz="0.035 0 0" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="1.7e-06" ixy="0" ixz="0" iyy="1.346e-05" iyz="0" izz="1.274e-05"/></inertial>
@@ -186,7 +186,7 @@
   <joint name="proximal_3" type="revolute">
     <parent link="shell"/><child link="proximal_link_3"/><origin xyz="-0.03 0 0.0816" rpy="0 0 3.14159265359"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="3.14159265359" effort="2" velocity="3.5"/>
+    <limit lower="0" upper="3.141592653589793" effort="2" velocity="3.5"/>
   </joint>
   <link name="distal_link_3">
     <inertial><origin xyz="0.02 0 0" rpy="0 0 0"/><mass value="0.01"/><inertia ixx="2.83333333333e-07" ixy="0" ixz="0" iyy="1.45333333333e-06" iyz="0" izz="1.49666666667e-06"/></inertial>
@@ -198,6 +198,6 @@
   <joint name="distal_3" type="revolute">
     <parent link="proximal_link_3"/><child link="distal_link_3"/><origin xyz="0.07 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.0471975512" effort="1" velocity="3.5"/>
+    <limit lower="0" upper="1.0471975511965976" effort="1" velocity="3.5"/>
   </joint>
 </robot>

@@ -27,7 +27,7 @@
   <joint name="preshape_1" type="revolute">
     <parent link="shell"/><child link="swivel_1"/><origin xyz="0.0504 0.026 0.063" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="1.57079632679" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.5707963267948966" effort="5" velocity="2"/>
   </joint>
   <link name="proximal_link_1">
     <inertial><origin xyz="0.035 0 0" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="1.7e-06" ixy="0" ixz="0" iyy="1.346e-05" iyz="0" izz="1.274e-05"/></inertial>
@@ -39,7 +39,7 @@
   <joint name="proximal_1" type="revolute">
     <parent link="swivel_1"/><child link="proximal_link_1"/><origin xyz="0.01 0 0.0186" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="3.14159265359" effort="2" velocity="3.5"/>
+    <limit lower="0" upper="3.141592653589793" effort="2" velocity="3.5"/>
   </joint>
   <link name="distal_link_1">
     <inertial><origin xyz="0.02 0 0" rpy="0 0 0"/><mass value="0.01"/><inertia ixx="2.83333333333e-07" ixy="0" ixz="0" iyy="1.45333333333e-06" iyz="0" izz="1.49666666667e-06"/></inertial>
@@ -51,7 +51,7 @@
   <joint name="distal_1" type="revolute">
     <parent link="proximal_link_1"/><child link="distal_link_1"/><origin xyz="0.07 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.0471975512" effort="1" velocity="3.5"/>
+    <limit lower="0" upper="1.0471975511965976" effort="1" velocity="3.5"/>
   </joint>
   <link name="swivel_2">
     <inertial><origin xyz="0.005 0 0.006" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="1.74e-06" ixy="0" ixz="0" iyy="1.74e-06" iyz="0" izz="3e-06"/></inertial>
@@ -60,7 +60,7 @@
   <joint name="preshape_2" type="revolute">
     <parent link="shell"/><child link="swivel_2"/><origin xyz="0.0504 -0.026 0.063" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="0" upper="1.57079632679" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.5707963267948966" effort="5" velocity="2"/>
   </joint>
   <link name="proximal_link_2">
     <inertial><origin xyz="0.035 0 0" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="1.7e-06" ixy="0" ixz="0" iyy="1.346e-05" iyz="0" izz="1.274e-05"/></inertial>
@@ -72,7 +72,7 @@
   <joint name="proximal_2" type="revolute">
     <parent link="swivel_2"/><child link="proximal_link_2"/><origin xyz="0.01 0 0.0186" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="3.14159265359" effort="2" velocity="3.5"/>
+    <limit lower="0" upper="3.141592653589793" effort="2" velocity="3.5"/>
   </joint>
   <link name="distal_link_2">
     <inertial><origin xyz="0.02 0 0" rpy="0 0 0"/><mass value="0.01"/><inertia ixx="2.83333333333e-07" ixy="0" ixz="0" iyy="1.45333333333e-06" iyz="0" izz="1.49666666667e-06"/></inertial>
@@ -84,7 +84,7 @@
   <joint name="distal_2" type="revolute">
     <parent link="proximal_link_2"/><child link="distal_link_2"/><origin xyz="0.07 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.0471975512" effort="1" velocity="3.5"/>
+    <limit lower="0" upper="1.0471975511965976" effort="1" velocity="3.5"/>
   </joint>
   <link name="proximal_link_3">
     <inertial><origin xyz="0.035 0 0" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="1.7e-06" ixy="0" ixz="0" iyy="1.346e-05" iyz="0" izz="1.274e-05"/></inertial>
@@ -96,7 +96,7 @@
   <joint name="proximal_3" type="revolute">
     <parent link="shell"/><child link="proximal_link_3"/><origin xyz="-0.03 0 0.0816" rpy="0 0 3.14159265359"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="3.14159265359" effort="2" velocity="3.5"/>
+    <limit lower="0" upper="3.141592653589793" effort="2" velocity="3.5"/>
   </joint>
   <link name="distal_link_3">
     <inertial><origin xyz="0.02 0 0" rpy="0 0 0"/><mass value="0.01"/><inertia ixx="2.83333333333e-07" ixy="0" ixz="0" iyy="1.45333333333e-06" iyz="0" izz="1.49666666667e-06"/></inertial>
@@ -108,6 +108,6 @@
   <joint name="distal_3" type="revolute">
     <parent link="proximal_link_3"/><child link="distal_link_3"/><origin xyz="0.07 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.0471975512" effort="1" velocity="3.5"/>
+    <limit lower="0" upper="1.0471975511965976" effort="1" velocity="3.5"/>
   </joint>
 </robot>

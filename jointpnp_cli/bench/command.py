@@ -197,6 +197,7 @@ def load_run_config(run_dir: Path) -> Config:
 
     path = run_dir / CONFIG
     try:
+        # (a run written before robots were data names no robot: the schema's default robot, the iiwa7_reflex, fills it)
         return to_config(OmegaConf.merge(OmegaConf.structured(Schema), OmegaConf.load(path)))  # type: ignore[arg-type]
     except (OSError, OmegaConfBaseException) as exc:
         raise InputError.single(str(path), "config", "the run's resolved configuration", str(exc)) from None

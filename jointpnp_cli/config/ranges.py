@@ -187,7 +187,7 @@ _ANY = Range()
 LISTS: dict[str, ListRange] = {
     "sim.render.eye": ListRange(Range(unit=M), length=3),
     "sim.render.target": ListRange(Range(unit=M), length=3),
-    "robot.home": ListRange(Range(-math.pi * 2, math.pi * 2, unit=RAD), length=7),
+    "robot.home": ListRange(Range(-math.pi * 2, math.pi * 2, unit=RAD), min_len=1),  # one per arm joint: robot/spec
     "robot.stow_offset": ListRange(Range(unit=M), length=3),
     "scenes.unreachable_target.clutter_levels": ListRange(COUNT0, min_len=1),
     "scenes.unreachable_target.pick_radius": ListRange(_pos(M), length=2, ordered=True),

@@ -34,7 +34,6 @@ from jointpnp_cli.execution.record import Execution, PhaseRecord
 from jointpnp_cli.execution.timing import sample_segment
 from jointpnp_cli.geometry import Pose, quat_to_matrix
 from jointpnp_cli.motion.trajectory import PickPlaceMotion, Segment
-from jointpnp_cli.robot import iiwa7_reflex as robot
 from jointpnp_cli.robot.kinematics import arm_kinematics
 from jointpnp_cli.scene.bullet import pybullet
 from jointpnp_cli.sim.hand import HandController, link_index
@@ -120,16 +119,17 @@ class _Runner:
     step_count: int = 0
     stop_reason: str = ""
     grip: np.ndarray | None = None  # the pick object's position in the palm frame at the end of the close
-    q_cmd: np.ndarray = field(default_factory=lambda: np.zeros(7))
+    q_cmd: np.ndarray = field(default_factory=lambda: np.zeros(0))  # set from the arm at the start
 
     def __post_init__(self) -> None:
         c, rid = self.world.client, self.world.robot_id
         assert rid is not None, "execution needs a world with a robot"
         self.client, self.robot = c, rid
         self.dt = self.world.cfg.sim.physics.time_step
-        self.forces = (np.asarray(robot.ARM_TORQUE_LIMITS) * self.ex.arm_force_scale).tolist()
-        self.kp, self.kd = [self.ex.position_gain] * 7, [self.ex.velocity_gain] * 7
-        self.palm_link = link_index(c, rid, robot.PALM_LINK)
+        spec = self.world.robot_spec
+        self.forces = (np.asarray(spec.effort) * self.ex.arm_force_scale).tolist()
+        self.kp, self.kd = [self.ex.position_gain] * spec.n_arm, [self.ex.velocity_gain] * spec.n_arm
+        self.palm_link = link_index(c, rid, spec.grasp_link)
         self.body = self.world.body_ids[self.pick]
         self.q_cmd = self.world.arm_q()
         self._current: _Phase | None = None
@@ -188,7 +188,8 @@ class _Runner:
         import torch
 
         with torch.no_grad():
-            target = arm_kinematics().fk(torch.as_tensor(self.q_cmd, dtype=torch.float64))[:3, 3].numpy()
+            q = torch.as_tensor(self.q_cmd, dtype=torch.float64)
+            target = arm_kinematics(self.world.robot_spec).fk(q)[:3, 3].numpy()
         return float(np.linalg.norm(target - self.palm_pose().position))
 
     def object_in_palm(self) -> np.ndarray:
@@ -207,7 +208,7 @@ class _Runner:
         """Execute ``seg`` as phase ``name``; False when the motion must stop (lost object, blocked arm). ``guarded``
         (the descent): stop where the carried object comes to rest on something, so that it is not pressed on."""
         self.begin(name)
-        targets, velocities = sample_segment(seg, self.ex, self.dt)
+        targets, velocities = sample_segment(seg, self.ex, self.dt, self.world.robot_spec.velocity)
         carry = name in CARRY_PHASES
         for k in range(len(targets)):
             self.command(targets[k], velocities[k])
@@ -217,7 +218,7 @@ class _Runner:
             if self.stop_reason:
                 break
             if guarded and (k + 1) % GUARD_EVERY == 0 and self.supported():
-                self.command(self.world.arm_q(), np.zeros(7))
+                self.command(self.world.arm_q(), np.zeros(self.world.robot_spec.n_arm))
                 self.end()
                 return True
         ok = not self.stop_reason and self._reached(seg.end)
@@ -231,7 +232,7 @@ class _Runner:
         self.begin("touchdown")
         if not self.supported():
             self._lower(descend, self.ex.touchdown, until_supported=True)
-        self.command(self.world.arm_q(), np.zeros(7))
+        self.command(self.world.arm_q(), np.zeros(self.world.robot_spec.n_arm))
         self.end()
 
     def unload(self, descend: Segment) -> None:
@@ -248,7 +249,7 @@ class _Runner:
         for _ in range(round(self.ex.touchdown / UNLOAD_STEP)):
             if self.support_force() <= UNLOAD_FACTOR * weight:
                 break
-            self.command(self.q_cmd + up * UNLOAD_STEP, np.zeros(7))
+            self.command(self.q_cmd + up * UNLOAD_STEP, np.zeros_like(self.q_cmd))
             for _ in range(GUARD_EVERY):
                 self.step()
         self.end()
@@ -287,7 +288,7 @@ class _Runner:
     def still(self, name: str, seconds: float, check: bool = False) -> bool:
         """``seconds`` with the arm holding its last target (the hand does what it was told)."""
         self.begin(name)
-        self.command(self.q_cmd, np.zeros(7))
+        self.command(self.q_cmd, np.zeros_like(self.q_cmd))
         stopped = bool(self.stop_reason)  # after a stop (the final settle) the world settles in full
         for k in range(max(0, round(seconds / self.dt))):
             self.step()
@@ -327,10 +328,10 @@ def execute(
     hand.reset(motion.preshape)
     start_poses = world.object_poses()
     run = _Runner(world, hand, cfg.execution, pick, hook, max(1, hook_every))
-    run.command(start, np.zeros(7))
+    run.command(start, np.zeros_like(start))
     _run_phases(run, motion)
     stopped = run.records[-1].name if run.stop_reason else ""
-    run.command(world.arm_q() if run.stop_reason else run.q_cmd, np.zeros(7))
+    run.command(world.arm_q() if run.stop_reason else run.q_cmd, np.zeros(world.robot_spec.n_arm))
     run.still("settle", cfg.execution.settle_s)
     return Execution(pick, motion.preshape, start_poses, tuple(run.records), world.object_poses(), stopped,
                      run.stop_reason, offset, cfg.execution.explosion_speed)  # fmt: skip

@@ -1,6 +1,6 @@
 """Time parametrisation of a planned segment for execution (DESIGN §6 "Execution").
 
-This module owns how a :class:`~jointpnp_cli.motion.trajectory.Segment` (its waypoints ``q`` (N, 7) rad, joined by
+This module owns how a :class:`~jointpnp_cli.motion.trajectory.Segment` (its waypoints ``q`` (N, dof) rad, joined by
 straight lines in joint space) becomes joint targets per physics step: one min-jerk profile over the whole
 segment. A free segment is parametrised by the largest joint change between waypoints, so its peak speed
 (fastest joint) is ``execution.joint_speed``; a straight one by waypoint index (its IK waypoints are equally
@@ -11,12 +11,12 @@ a joint would pass its URDF velocity limit.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
 from jointpnp_cli.config.schema.motion import ExecutionConfig
 from jointpnp_cli.motion.trajectory import Segment
-from jointpnp_cli.robot import iiwa7_reflex as robot
 from jointpnp_cli.sim.hand import min_jerk
 
 MIN_SEGMENT_S = 0.05  # s: the shortest segment duration (a single-waypoint segment takes no time)
@@ -43,20 +43,23 @@ def _path_parameter(seg: Segment) -> np.ndarray:
     return u / u[-1] if u[-1] > 0 else np.linspace(0.0, 1.0, len(u))
 
 
-def sample_segment(seg: Segment, ex: ExecutionConfig, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """Joint targets ``(n, 7)`` rad and velocities ``(n, 7)`` rad/s, one per physics step of ``dt`` s, of ``seg``
-    (the last target is the segment's end). Empty arrays for a one-waypoint segment."""
-    duration = segment_duration(seg, ex)
+def sample_segment(
+    seg: Segment, ex: ExecutionConfig, dt: float, velocity_limits: Sequence[float]
+) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """Joint targets ``(n, dof)`` rad and velocities ``(n, dof)`` rad/s, one per physics step of ``dt`` s, of
+    ``seg`` (the last target is the segment's end), within the arm's ``velocity_limits`` (rad/s). Empty arrays for
+    a one-waypoint segment."""
+    duration, dof = segment_duration(seg, ex), seg.q.shape[1]
     if duration == 0.0:
-        return np.zeros((0, 7)), np.zeros((0, 7))
+        return np.zeros((0, dof)), np.zeros((0, dof))
     u = _path_parameter(seg)
     keep = np.concatenate([[True], np.diff(u) > 1e-12])  # drop repeated waypoints (np.interp needs growth)
     u, q = u[keep], seg.q[keep]
-    limits = np.asarray(robot.ARM_VELOCITY_LIMITS)
+    limits = np.asarray(velocity_limits)
     for _ in range(3):
         n = max(1, math.ceil(duration / dt))
         s = min_jerk(np.arange(1, n + 1) / n)
-        targets = np.stack([np.interp(s, u, q[:, j]) for j in range(7)], axis=1)
+        targets = np.stack([np.interp(s, u, q[:, j]) for j in range(dof)], axis=1)
         velocities = np.gradient(np.vstack([seg.q[:1], targets]), dt, axis=0)[1:]
         velocities[-1] = 0.0
         ratio = float((np.abs(velocities).max(axis=0) / limits).max())

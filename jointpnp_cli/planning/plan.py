@@ -31,6 +31,7 @@ from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.robot.hand_geometry import make_hand_geometry
 from jointpnp_cli.robot.kinematics import arm_kinematics
+from jointpnp_cli.robot.spec import robot_spec
 
 # ----------------------------------------------------------------------------- building the problem's scene
 
@@ -73,7 +74,7 @@ def plan_observed(
     pl = cfg.planning
     hand = make_hand_geometry(pl.palm_spacing, pl.shell_spacing, pl.finger_spacing, device=device, dtype=torch.float64)
     gen = torch.Generator().manual_seed(seed + pl.seed_offset)
-    ctx = PlanContext(pscene, scorer, arm_kinematics(str(device)), hand, cfg, device, gen)
+    ctx = PlanContext(pscene, scorer, arm_kinematics(robot_spec(cfg.robot), str(device)), hand, cfg, device, gen)
     result = run(ctx)
     times |= {"init": result.init_time_s, "solve": result.solve_time_s}
     times["plan"] = sum(times[k] for k in ("sdf", "grasp_model", "init", "solve"))

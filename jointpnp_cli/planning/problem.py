@@ -53,11 +53,9 @@ from jointpnp_cli.robot.hand_geometry import (
     hand_points,
     wrist_span_violation,
 )
-from jointpnp_cli.robot.iiwa7_reflex import ARM_LOWER, ARM_UPPER, PRESHAPE_RANGE
 from jointpnp_cli.robot.kinematics import ArmKinematics
 
 Terms = dict[str, Tensor]
-N_ARM, N_X = 7, 15
 
 
 class Stage(StrEnum):
@@ -191,30 +189,33 @@ class PickPlaceProblem:
 
     @property
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
-        m = self.cfg.joint_margin
-        arm = (np.asarray(ARM_LOWER) + m, np.asarray(ARM_UPPER) - m)
+        m, robot = self.cfg.joint_margin, self.kin.spec
+        arm = (np.asarray(robot.lower) + m, np.asarray(robot.upper) - m)
         if self.stage is Stage.PLACE:
             return self._place_bounds or arm
-        lo, hi = np.r_[arm[0], PRESHAPE_RANGE[0]], np.r_[arm[1], PRESHAPE_RANGE[1]]
+        preshape = robot.hand.preshape_range
+        lo, hi = np.r_[arm[0], preshape[0]], np.r_[arm[1], preshape[1]]
         return (lo, hi) if self.stage is Stage.GRASP else (np.r_[arm[0], lo], np.r_[arm[1], hi])
 
     def full(self, x: np.ndarray) -> np.ndarray:
-        """The 15-D decision vector of this stage's ``x (n,)`` (the grasp stage has no q_place: NaN)."""
+        """The whole decision vector (q_place, q_grasp, preshape: ``kin.spec.n_x``) of this stage's ``x (n,)`` (the
+        grasp stage has no q_place: NaN)."""
         x = np.asarray(x, dtype=np.float64)
         if self.stage is Stage.PLACE:
             assert self._fixed is not None
             return np.r_[x, self._fixed.cpu().numpy()]
-        return np.r_[np.full(N_ARM, np.nan), x] if self.stage is Stage.GRASP else x.copy()
+        return np.r_[np.full(self.kin.n, np.nan), x] if self.stage is Stage.GRASP else x.copy()
 
     def _split(self, x: Tensor) -> tuple[Tensor | None, Tensor, Tensor]:
         """(q_place or None, q_grasp, preshape) of a batch ``x (B, n)``."""
+        n = self.kin.n
         if self.stage is Stage.JOINT:
-            return x[:, :N_ARM], x[:, N_ARM : 2 * N_ARM], x[:, 2 * N_ARM]
+            return x[:, :n], x[:, n : 2 * n], x[:, 2 * n]
         if self.stage is Stage.GRASP:
-            return None, x[:, :N_ARM], x[:, N_ARM]
+            return None, x[:, :n], x[:, n]
         assert self._fixed is not None
         fixed = self._fixed.to(x).expand(x.shape[0], -1)
-        return x, fixed[:, :N_ARM], fixed[:, N_ARM]
+        return x, fixed[:, :n], fixed[:, n]
 
     def state(self, x: Tensor) -> _State:
         """Kinematics of ``x (B, n)``, cached for the last batch (the solver asks for costs, then constraints, of
@@ -245,7 +246,8 @@ class PickPlaceProblem:
         if st.object_place is not None and cfg.w_place > 0:
             out["placement"] = cfg.w_place * self.scene.task.alpha * task_cost(self.scene.task, st.object_place)
         if self.stage is Stage.JOINT and cfg.w_joint_reg > 0:
-            out["joint_reg"] = cfg.w_joint_reg * (x[:, :N_ARM] - x[:, N_ARM : 2 * N_ARM]).square().sum(1)
+            n = self.kin.n
+            out["joint_reg"] = cfg.w_joint_reg * (x[:, :n] - x[:, n : 2 * n]).square().sum(1)
         return out
 
     # ------------------------------------------------------------------ constraints

@@ -1,10 +1,10 @@
 """Batched, differentiable forward kinematics, Jacobians and IK of the arm (torch, pytorch-kinematics).
 
-The chain is built from the same URDF PyBullet loads (``robot.ARM_URDF``), from the base link
-``iiwa_link_0`` (= world: the robot base is at the origin) to the ``palm`` frame of DESIGN §3.
-Every pose is a homogeneous transform ``[..., 4, 4]`` in the base/world frame, m and rad; joint
-vectors are ``[..., 7]`` in the order of ``robot.ARM_JOINTS``. Device and dtype follow the
-``ArmKinematics`` instance (default cpu, float64).
+The chain is built from the same URDF PyBullet loads (:class:`~jointpnp_cli.robot.spec.RobotSpec`), from its
+base link (= world: the robot base is at the origin) to its grasp frame (the palm frame of DESIGN §3).
+Every pose is a homogeneous transform ``[..., 4, 4]`` in the base/world frame, m and rad; joint vectors are
+``[..., n]`` (n = the arm's dof, 7 for the iiwa) in the order of the spec's arm joints. Device and dtype follow
+the ``ArmKinematics`` instance (default cpu, float64).
 
 Note: pytorch-kinematics parses URDF origins in float32, so frame offsets carry ~1e-7 rounding
 whatever the working dtype (far below the 1e-5 m agreement with PyBullet that the tests demand).
@@ -16,23 +16,12 @@ import functools
 import math
 import re
 from dataclasses import dataclass
-from pathlib import Path
 
 import pytorch_kinematics as pk
 import torch
 from torch import Tensor
 
-from jointpnp_cli.robot.iiwa7_reflex import (
-    ARM_JOINTS,
-    ARM_LOWER,
-    ARM_UPPER,
-    ARM_URDF,
-    BASE_LINK,
-    FLANGE_LINK,
-    PALM_LINK,
-)
-
-N_ARM = len(ARM_JOINTS)
+from jointpnp_cli.robot.spec import RobotSpec, load_robot
 
 
 @dataclass(frozen=True)
@@ -88,7 +77,7 @@ def pose_error(target: Tensor, current: Tensor) -> Tensor:
 
 
 class ArmKinematics:
-    """FK, Jacobians and IK of the iiwa chain from the base to the ``palm`` frame.
+    """FK, Jacobians and IK of a robot's arm chain from its base to its grasp (``palm``) frame.
 
     ``fk``/``fk_links``/``jacobian`` take joint angles ``q`` of shape ``[..., 7]`` (rad) and are
     differentiable through torch autograd (first order; pytorch-kinematics attaches an analytic
@@ -97,21 +86,25 @@ class ArmKinematics:
 
     def __init__(
         self,
-        urdf_path: Path = ARM_URDF,
+        spec: RobotSpec | None = None,
         *,
         device: torch.device | str = "cpu",
         dtype: torch.dtype = torch.float64,
     ) -> None:
-        chain = pk.build_serial_chain_from_urdf(_without_contact(Path(urdf_path).read_text()), PALM_LINK, BASE_LINK)
+        self.spec = spec = spec or load_robot()
+        urdf = _without_contact(spec.urdf.read_text())
+        chain = pk.build_serial_chain_from_urdf(urdf, spec.grasp_link, spec.base_link)
         self.chain = chain.to(dtype=dtype, device=device)
-        if tuple(self.chain.get_joint_parameter_names()) != ARM_JOINTS:
-            raise ValueError(f"{urdf_path}: chain joints {self.chain.get_joint_parameter_names()} != {ARM_JOINTS}")
+        if tuple(self.chain.get_joint_parameter_names()) != spec.arm_joints:
+            found = self.chain.get_joint_parameter_names()
+            raise ValueError(f"{spec.urdf}: chain joints {found} != {spec.arm_joints}")
+        self.n = spec.n_arm
         self.device, self.dtype = torch.device(device), dtype
-        self.lower = torch.tensor(ARM_LOWER, dtype=dtype, device=self.device)
-        self.upper = torch.tensor(ARM_UPPER, dtype=dtype, device=self.device)
+        self.lower = torch.tensor(spec.lower, dtype=dtype, device=self.device)
+        self.upper = torch.tensor(spec.upper, dtype=dtype, device=self.device)
         self.frame_names: tuple[str, ...] = tuple(self.chain.get_frame_names(exclude_fixed=False))
         self._frame_idx = {name: self.chain.frame_to_idx[name] for name in self.frame_names}
-        self._palm_terms = _palm_terms(self.chain, self._frame_idx[PALM_LINK])
+        self._palm_terms = _palm_terms(self.chain, self._frame_idx[spec.grasp_link])
 
     def _all_frames(self, q: Tensor) -> Tensor:
         """World transforms of every chain frame, ``[n_frames, N, 4, 4]`` for ``q`` [N, 7]."""
@@ -119,7 +112,7 @@ class ArmKinematics:
 
     def frame(self, q: Tensor, name: str) -> Tensor:
         """World pose ``[..., 4, 4]`` of chain frame ``name`` (any of ``frame_names``)."""
-        flat = q.reshape(-1, N_ARM)
+        flat = q.reshape(-1, self.n)
         return self._all_frames(flat)[self._frame_idx[name]].reshape(*q.shape[:-1], 4, 4)
 
     def fk(self, q: Tensor) -> Tensor:
@@ -131,7 +124,7 @@ class ArmKinematics:
         (pairwise: 3 batched products); plain autograd (the pose of :meth:`frame`, which computes every frame).
         """
         p0, p1, p2, tail = self._palm_terms
-        flat = q.reshape(-1, N_ARM).to(p0)
+        flat = q.reshape(-1, self.n).to(p0)
         s, c = flat.sin()[..., None, None], flat.cos()[..., None, None]
         a = torch.addcmul(torch.addcmul(p0, s, p1), 1.0 - c, p2)  # (N, 7, 4, 4)
         a = torch.cat([a, tail.expand(len(a), 1, 4, 4)], 1)  # (N, 8, 4, 4): the product in 3 halvings
@@ -141,24 +134,24 @@ class ArmKinematics:
 
     def fk_flange(self, q: Tensor) -> Tensor:
         """Flange pose ``[..., 4, 4]`` in the base/world frame for ``q`` [..., 7] rad."""
-        return self.frame(q, FLANGE_LINK)
+        return self.frame(q, self.spec.flange_link)
 
     def fk_links(self, q: Tensor) -> dict[str, Tensor]:
         """World poses ``[..., 4, 4]`` of every chain frame by name.
 
-        The frames: ``iiwa_link_0..7``, ``flange``, ``hand_adapter``, ``shell``, ``palm``.
+        The frames: the arm's links, the flange and the hand's fixed frames up to the palm.
         """
-        frames = self._all_frames(q.reshape(-1, N_ARM))
+        frames = self._all_frames(q.reshape(-1, self.n))
         batch = q.shape[:-1]
         return {name: frames[i].reshape(*batch, 4, 4) for name, i in self._frame_idx.items()}
 
     def fk_and_jacobian(self, q: Tensor) -> tuple[Tensor, Tensor]:
         """Palm pose ``[..., 4, 4]`` and palm Jacobian ``[..., 6, 7]`` from one FK pass."""
-        flat = q.reshape(-1, N_ARM)
+        flat = q.reshape(-1, self.n)
         frames = self._all_frames(flat)
         jac = self.chain.jacobian_tensor(flat, all_transforms=frames)
-        pose = frames[self._frame_idx[PALM_LINK]]
-        return pose.reshape(*q.shape[:-1], 4, 4), jac.reshape(*q.shape[:-1], 6, N_ARM)
+        pose = frames[self._frame_idx[self.spec.grasp_link]]
+        return pose.reshape(*q.shape[:-1], 4, 4), jac.reshape(*q.shape[:-1], 6, self.n)
 
     def jacobian(self, q: Tensor) -> Tensor:
         """Geometric palm Jacobian ``[..., 6, 7]`` in the base/world frame at the palm origin.
@@ -170,7 +163,7 @@ class ArmKinematics:
     def random_q(self, n: int, generator: torch.Generator | None = None, margin: float = 0.0) -> Tensor:
         """``n`` joint vectors ``[n, 7]`` uniform within the limits shrunk by ``margin`` rad on each side."""
         device = generator.device if generator is not None else torch.device("cpu")
-        u = torch.rand(n, N_ARM, generator=generator, dtype=self.dtype, device=device).to(self.device)
+        u = torch.rand(n, self.n, generator=generator, dtype=self.dtype, device=device).to(self.device)
         lo, hi = self.lower + margin, self.upper - margin
         return lo + u * (hi - lo)
 
@@ -206,9 +199,9 @@ class ArmKinematics:
         target = target.to(device=self.device, dtype=self.dtype)
         n_targets = target.shape[0]
         seeds = self._ik_seeds(n_targets, 2 * n_seeds, generator, q_seed)
-        first, fresh = seeds[:, :n_seeds].reshape(-1, N_ARM), seeds[:, n_seeds:].reshape(-1, N_ARM)
+        first, fresh = seeds[:, :n_seeds].reshape(-1, self.n), seeds[:, n_seeds:].reshape(-1, self.n)
         q, err = self._dls(first, fresh, target.repeat_interleave(n_seeds, dim=0), opts)
-        return self._pick_best(q.reshape(n_targets, n_seeds, N_ARM), err, q_seed, opts.tol)
+        return self._pick_best(q.reshape(n_targets, n_seeds, self.n), err, q_seed, opts.tol)
 
     def _ik_seeds(
         self, n_targets: int, n_seeds: int, generator: torch.Generator | None, q_seed: Tensor | None
@@ -216,9 +209,9 @@ class ArmKinematics:
         """Starting configurations ``[B, S, 7]``: random within limits, the first one ``q_seed`` if given."""
         if generator is None:
             generator = torch.Generator().manual_seed(0)
-        seeds = self.random_q(n_targets * n_seeds, generator, margin=0.05).reshape(n_targets, n_seeds, N_ARM)
+        seeds = self.random_q(n_targets * n_seeds, generator, margin=0.05).reshape(n_targets, n_seeds, self.n)
         if q_seed is not None:
-            seeds[:, 0] = self.clamp(q_seed.to(device=self.device, dtype=self.dtype).reshape(n_targets, N_ARM))
+            seeds[:, 0] = self.clamp(q_seed.to(device=self.device, dtype=self.dtype).reshape(n_targets, self.n))
         return seeds
 
     def _errors(self, q: Tensor, goal: Tensor) -> tuple[Tensor, Tensor, Tensor]:
@@ -269,7 +262,7 @@ class ArmKinematics:
         ok = _within(err, tol)
         score = err[..., 0] / tol[0] + err[..., 1] / tol[1]
         if q_seed is not None:
-            dist = (q - q_seed.to(q).reshape(n_targets, 1, N_ARM)).norm(dim=-1)
+            dist = (q - q_seed.to(q).reshape(n_targets, 1, self.n)).norm(dim=-1)
             score = torch.where(ok, dist, score)
         best = torch.where(ok, score, score + 1e9).argmin(-1)
         rows = torch.arange(n_targets, device=q.device)
@@ -325,6 +318,7 @@ def _without_contact(urdf: str) -> str:
 
 
 @functools.lru_cache(maxsize=4)
-def arm_kinematics(device: str = "cpu") -> ArmKinematics:
-    """The process's one float64 :class:`ArmKinematics` per device (building one parses the URDF)."""
-    return ArmKinematics(device=device)
+def arm_kinematics(spec: RobotSpec | None = None, device: str = "cpu") -> ArmKinematics:
+    """The process's one float64 :class:`ArmKinematics` per robot and device (building one parses the URDF);
+    ``spec`` None: the default robot."""
+    return ArmKinematics(spec or load_robot(), device=device)

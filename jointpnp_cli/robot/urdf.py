@@ -76,6 +76,13 @@ def _num(v: float) -> str:
     return "0" if text == "-0" else text
 
 
+def _exact(v: float) -> str:
+    """Every digit: a joint limit read back from the URDF (:mod:`.spec`) is the constant it was written from (the
+    planner's bounds; 12 digits moved them by 3e-12 rad, which changed plans)."""
+    text = repr(float(v))
+    return text[:-2] if text.endswith(".0") else text
+
+
 def _vec(values: Sequence[float]) -> str:
     return " ".join(_num(v) for v in values)
 
@@ -169,7 +176,7 @@ def joint(
         f'    <parent link="{parent}"/><child link="{child}"/>{_origin(xyz, rpy)}',
     ]
     if axis is not None and limit is not None:
-        lo, hi, effort, velocity = (_num(v) for v in limit)
+        lo, hi, effort, velocity = _exact(limit[0]), _exact(limit[1]), _num(limit[2]), _num(limit[3])
         lines.append(f'    <axis xyz="{_vec(axis)}"/>')
         lines.append(f'    <limit lower="{lo}" upper="{hi}" effort="{effort}" velocity="{velocity}"/>')
     return "\n".join([*lines, "  </joint>"])

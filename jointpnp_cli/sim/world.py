@@ -17,6 +17,7 @@ import numpy as np
 from jointpnp_cli.config import PhysicsConfig
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose
+from jointpnp_cli.robot.spec import RobotSpec, robot_spec
 from jointpnp_cli.scene.bullet import BulletClient, connect, pybullet
 from jointpnp_cli.scene.objects import resolve_model
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec
@@ -41,6 +42,7 @@ class World:
         self.table_ids: dict[str, int] = {}
         self.body_ids: dict[str, int] = {}  # object name → body id
         self.robot_id: int | None = None
+        self._robot_spec: RobotSpec | None = None
         self.arm_joints: list[int] = []
         self._robot_base = Pose.identity()
 
@@ -100,15 +102,20 @@ class World:
         return body
 
     def _add_robot(self) -> None:
-        from jointpnp_cli.robot.iiwa7_reflex import ARM_JOINTS, ARM_URDF
-
         c = self.client
+        self._robot_spec = spec = robot_spec(self.cfg.robot)
         flags = pybullet.URDF_USE_INERTIA_FROM_FILE
-        self.robot_id = c.loadURDF(str(ARM_URDF), [0, 0, 0], useFixedBase=True, flags=flags)
+        self.robot_id = c.loadURDF(str(spec.urdf), [0, 0, 0], useFixedBase=True, flags=flags)
         names = {c.getJointInfo(self.robot_id, j)[1].decode(): j for j in range(c.getNumJoints(self.robot_id))}
-        self.arm_joints = [names[n] for n in ARM_JOINTS]
+        self.arm_joints = [names[n] for n in spec.arm_joints]
         self.joint_index = names
-        self.set_arm(self.cfg.robot.home)
+        self.set_arm(spec.home)
+
+    @property
+    def robot_spec(self) -> RobotSpec:
+        """The robot the world holds (a world built with ``robot=False`` has none)."""
+        assert self._robot_spec is not None, "world built without a robot"
+        return self._robot_spec
 
     # ------------------------------------------------------------------ state
 

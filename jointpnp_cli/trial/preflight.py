@@ -1,15 +1,16 @@
 """What a trial needs beyond a valid configuration, checked before any trial starts: the planning methods exist,
-the grasp model's checkpoint serves the configuration, and OMPL has the configured planners. Every problem is
-returned (none raised), for the commands' one validation pass."""
+the robot's config matches its URDF, the grasp model's checkpoint serves the configuration, and OMPL has the
+configured planners. Every problem is returned (none raised), for the commands' one validation pass."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.errors import Problem
+from jointpnp_cli.errors import InputError, Problem
 from jointpnp_cli.grasp.model import checkpoint_problems
 from jointpnp_cli.planning.methods.registry import METHOD_NAMES
+from jointpnp_cli.robot.spec import robot_spec
 
 
 def method_problems(names: Sequence[str], option: str = "--method") -> list[Problem]:
@@ -33,6 +34,15 @@ def planner_problems(cfg: Config) -> list[Problem]:
     return out
 
 
+def robot_problems(cfg: Config) -> list[Problem]:
+    """The robot's config must match its URDF (:func:`~jointpnp_cli.robot.spec.robot_spec`)."""
+    try:
+        robot_spec(cfg.robot)
+    except InputError as exc:
+        return exc.problems
+    return []
+
+
 def pipeline_problems(cfg: Config, methods: Sequence[str], option: str = "--method") -> list[Problem]:
     """Every problem that would stop the trials of ``methods`` under ``cfg`` before they plan anything."""
-    return method_problems(methods, option) + planner_problems(cfg) + checkpoint_problems(cfg)
+    return method_problems(methods, option) + planner_problems(cfg) + robot_problems(cfg) + checkpoint_problems(cfg)

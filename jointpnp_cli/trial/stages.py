@@ -105,7 +105,7 @@ def _motion(
     """The first of the plan's candidates with a full motion from the arm's configuration (``result.motion``),
     or None. ``stack``: objects the placement rests on (the descent may touch them); in a ``sequence`` the motion
     ends back at home."""
-    start, home = world.arm_q(), (cfg.robot.home if sequence else None)
+    start, home = world.arm_q(), (world.robot_spec.home if sequence else None)
     for k, candidate in enumerate(plan.candidates()[: max(cfg.pipeline.motion_retries, 1)]):
         result.record = replace(result.record, plans_tried=k + 1)
         motion = plan_pick_place(candidate, request, obs, start, cfg, seed + k, stack, home)

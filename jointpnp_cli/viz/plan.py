@@ -36,9 +36,8 @@ def render_plan(world: Any, plan: PickPlacePlan, cfg: Config, out_dir: Path) -> 
 
 
 def set_hand(world: Any, preshape: float) -> None:
-    """Teleport the hand open: swivels at ``preshape``, proximal and distal joints at 0."""
-    from jointpnp_cli.robot import iiwa7_reflex as robot
-
-    for name in robot.HAND_JOINTS:
-        value = preshape if name in robot.PRESHAPE_JOINTS else 0.0
+    """Teleport the hand open: its preshape joints at ``preshape``, the closing and passive joints at 0."""
+    hand = world.robot_spec.hand
+    for name in hand.joints:
+        value = preshape if name in (j.name for j in hand.preshape) else 0.0
         world.client.resetJointState(world.robot_id, world.joint_index[name], value)

@@ -35,7 +35,7 @@ def test_yaml_round_trip_shows_overrides() -> None:
         ("sim.camera.fov_deg=400", "sim.camera.fov_deg"),
         ("perception.voxel_fill=40", "perception.voxel_fill"),
         ("device=tpu", "device"),
-        ("robot.home=[1,2]", "robot.home"),
+        ("robot.home=[]", "robot.home"),  # its length is the robot's (robot/spec.py, tests/robot/test_spec.py)
         ("not_an_override", "overrides"),
         ("sim=missing_group_option", "overrides"),
     ],

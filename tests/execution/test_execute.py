@@ -28,6 +28,7 @@ from jointpnp_cli.execution.timing import sample_segment, segment_duration
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.motion.trajectory import PickPlaceMotion, Segment
 from jointpnp_cli.robot.kinematics import ArmKinematics
+from jointpnp_cli.robot.spec import load_robot
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, load_scene
 from jointpnp_cli.sim.hand import HandState
 from jointpnp_cli.sim.world import World
@@ -159,19 +160,19 @@ def with_can(on: str, xy: tuple[float, float]) -> SceneSpec:
 
 
 def test_segment_timing_free_and_straight(cfg: Config) -> None:
-    ex, dt = cfg.execution, 1 / 240
+    ex, dt, limits = cfg.execution, 1 / 240, load_robot().velocity
     q = np.zeros((3, 7))
     q[1, 0], q[2, 0], q[2, 3] = 0.4, 0.8, 0.2
     free = Segment("free", q)
     assert segment_duration(free, ex) == pytest.approx(1.875 * 0.8 / ex.joint_speed)  # min-jerk peak at the limit
-    targets, vel = sample_segment(free, ex, dt)
+    targets, vel = sample_segment(free, ex, dt, limits)
     assert len(targets) == int(np.ceil(segment_duration(free, ex) / dt))
     np.testing.assert_allclose(targets[-1], q[-1], atol=1e-12)
     assert np.abs(vel).max() <= ex.joint_speed * 1.01 and np.all(vel[-1] == 0.0)
     assert segment_duration(Segment("line", q, straight=True, length_m=0.1), ex) == pytest.approx(0.1 / 0.05)
-    assert sample_segment(Segment("still", q[:1]), ex, dt)[0].shape == (0, 7)
+    assert sample_segment(Segment("still", q[:1]), ex, dt, limits)[0].shape == (0, 7)
     fast = Segment("fast", q, straight=True, length_m=0.001)  # 0.8 rad in 0.05 s: slowed to the URDF limits
-    assert np.abs(sample_segment(fast, ex, dt)[1]).max(axis=0)[0] <= np.radians(98) * 1.001
+    assert np.abs(sample_segment(fast, ex, dt, limits)[1]).max(axis=0)[0] <= np.radians(98) * 1.001
 
 
 def test_tilt_and_region_distance() -> None:

@@ -27,7 +27,6 @@ from scipy.spatial.transform import Rotation
 from jointpnp_cli.geometry import euler_to_matrix_t, invert_transform, matrix_to_euler_t
 from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.planning.problem import (
-    N_X,
     PickPlaceProblem,
     ReleasePath,
     Stage,
@@ -121,7 +120,7 @@ def test_stage_terms_equal_the_joint_terms(kin: ArmKinematics, x0: torch.Tensor)
 
 def test_bounds_are_the_joint_limits_shrunk_and_the_preshape_range(kin: ArmKinematics) -> None:
     lo, hi = problem(kin).bounds
-    assert lo.shape == hi.shape == (N_X,)
+    assert lo.shape == hi.shape == (kin.spec.n_x,) == (15,)
     assert np.allclose(hi[:7], np.radians([170, 120, 170, 120, 170, 120, 175]) - 0.05)
     assert np.allclose(hi[7:14], hi[:7]) and (lo[14], hi[14]) == (0.0, pytest.approx(math.pi / 2))
     assert problem(kin, Stage.GRASP).bounds[0].shape == (8,)

@@ -12,7 +12,6 @@ import torch
 from pybullet_utils.bullet_client import BulletClient
 from scipy.spatial.transform import Rotation
 
-from jointpnp_cli.config import RobotConfig
 from jointpnp_cli.robot import iiwa7_reflex as robot
 from jointpnp_cli.robot.kinematics import ArmKinematics, pose_error, rotation_log
 
@@ -51,7 +50,7 @@ def test_zero_pose(kin: ArmKinematics) -> None:
 
 
 def test_home_points_palm_down(kin: ArmKinematics) -> None:
-    palm = kin.fk(torch.tensor(RobotConfig().home, dtype=F64))
+    palm = kin.fk(torch.tensor(kin.spec.home, dtype=F64))
     assert palm[2, 0] < -0.9 and 0.3 < palm[0, 3] < 0.8 and palm[2, 3] > 0.05
 
 

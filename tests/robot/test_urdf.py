@@ -10,7 +10,7 @@ import pybullet
 import pytest
 from pybullet_utils.bullet_client import BulletClient
 
-from jointpnp_cli.config import RobotConfig
+from jointpnp_cli.config.robots import robot_config
 from jointpnp_cli.robot import iiwa7_reflex as robot
 from jointpnp_cli.robot import urdf
 
@@ -52,7 +52,7 @@ def test_arm_constants() -> None:
     assert robot.ARM_VELOCITY_LIMITS[0] == pytest.approx(math.radians(98))
     z = (*robot.ARM_JOINT_Z, robot.FLANGE_Z)
     assert (z[1], z[3] - z[1], z[5] - z[3], z[7] - z[5]) == pytest.approx((0.34, 0.40, 0.40, 0.126))
-    assert all(lo <= h <= hi for lo, h, hi in zip(robot.ARM_LOWER, RobotConfig().home, robot.ARM_UPPER, strict=True))
+    assert all(lo <= h <= hi for lo, h, hi in zip(robot.ARM_LOWER, robot_config().home, robot.ARM_UPPER, strict=True))
 
 
 def test_hand_constants() -> None:

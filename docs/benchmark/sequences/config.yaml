@@ -70,6 +70,7 @@ robot:
   - -5.0
 scenes:
   seed: 2024
+  benchmark_scenes: 100
   unreachable_target:
     n_scenes: 30
     clutter_levels:
@@ -221,12 +222,13 @@ planning:
     mu_max: 100000000.0
     lambda_max: 100000000.0
     tol: 0.001
-    ftol: 0.001
+    ftol: 0.01
     xtol: 0.001
     stall_iters: 3
     inner_gtol: 1.0e-05
     inner_ftol: 1.0e-06
     memory: 20
+    prune_margin: 0.1
     batched: true
   method: joint
   w_grasp: 1.0
@@ -234,6 +236,8 @@ planning:
   w_joint_reg: 0.0
   object_clearance: 0.015
   hand_clearance: 0.025
+  release_clearance: 0.01
+  release_samples: 2
   palm_clearance: 0.02
   finger_clearance: 0.0
   clutter_clearance: 0.01
@@ -311,6 +315,7 @@ outcome:
   height_tol: 0.02
 pipeline:
   motion_retries: 3
+  pictures: final
   video: none
   video_fps: 10.0
   video_width: 480

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from jointpnp_cli.config.robots import robot_config
 from jointpnp_cli.config.schema.grasp import (
     GraspConfigGroup,
 )
@@ -25,7 +26,7 @@ class Config:
     sim: SimConfig = field(default_factory=SimConfig)
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
     sdf: SDFConfig = field(default_factory=SDFConfig)
-    robot: RobotConfig = field(default_factory=RobotConfig)
+    robot: RobotConfig = field(default_factory=robot_config)  # conf/robot/<default robot>.yaml
     scenes: ScenesConfig = field(default_factory=ScenesConfig)
     grasp: GraspConfigGroup = field(default_factory=GraspConfigGroup)
     planning: PlanningConfig = field(default_factory=PlanningConfig)

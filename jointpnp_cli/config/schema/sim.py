@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from omegaconf import MISSING
+
 
 @dataclass
 class CameraConfig:
@@ -85,7 +87,27 @@ class SDFConfig:
 
 
 @dataclass
+class HandJointsConfig:
+    """The hand's joints by role (names in the robot's URDF)."""
+
+    preshape: list[str] = field(default_factory=list)  # driven together by one angle; none for a parallel gripper
+    closing: list[str] = field(default_factory=list)  # actuated: they close the hand
+    passive: list[str] = field(default_factory=list)  # passive or coupled (springs, mimics)
+
+
+@dataclass
 class RobotConfig:
-    # the arm's home (rad): the one home pose; palm about 17° off straight down (robot YAMLs may override it)
-    home: list[float] = field(default_factory=lambda: [0.0, 0.35, 0.0, -1.4, 0.0, 1.1, 0.0])
+    """A robot as data (``conf/robot/<name>.yaml`` → :class:`~jointpnp_cli.robot.spec.RobotSpec`): names only;
+    limits, velocities and efforts come from the URDF. Paths are relative to the package or absolute."""
+
+    name: str = MISSING
+    urdf: str = MISSING  # the arm with its hand
+    hand_urdf: str = MISSING  # the hand alone, rooted at its flange adapter (grasp data)
+    arm_joints: list[str] = MISSING  # base to flange
+    base_link: str = MISSING
+    flange_link: str = MISSING
+    grasp_link: str = MISSING  # the palm frame of DESIGN §3 (+x the approach)
+    hand: HandJointsConfig = field(default_factory=HandJointsConfig)
+    self_collision_exclusions: list[list[str]] = field(default_factory=list)  # link pairs the checker ignores
+    home: list[float] = MISSING  # rad, one per arm joint
     stow_offset: list[float] = field(default_factory=lambda: [0.0, 0.0, -5.0])  # moved here while sensing

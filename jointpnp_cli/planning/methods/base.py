@@ -35,7 +35,7 @@ from jointpnp_cli.planning.init import (
     sample_grasps,
 )
 from jointpnp_cli.planning.init_stack import stack_candidates
-from jointpnp_cli.planning.problem import N_ARM, PickPlaceProblem, PlanScene, ReleasePath, Stage
+from jointpnp_cli.planning.problem import PickPlaceProblem, PlanScene, ReleasePath, Stage
 from jointpnp_cli.planning.solver import SolveResult, SolveStatus
 from jointpnp_cli.robot.hand_geometry import HandGeometry
 from jointpnp_cli.robot.kinematics import ArmKinematics
@@ -192,13 +192,13 @@ def place_inits(ctx: PlanContext, grasps: GraspSamples, limit: int, per_grasp: i
 
 
 def pairs(grasps: GraspSamples, places: list[PlaceInit]) -> np.ndarray:
-    """15-D rows [q_place | q_grasp | preshape] of every (grasp, its placements) pair, grasp order kept."""
+    """Rows [q_place | q_grasp | preshape] of every (grasp, its placements) pair, grasp order kept."""
     rows = [
         np.r_[p.q[k].cpu().numpy(), grasps.q[g].cpu().numpy(), float(grasps.preshape[g])]
         for g, p in enumerate(places)
         for k in range(len(p))
     ]
-    return np.asarray(rows, dtype=np.float64).reshape(-1, 2 * N_ARM + 1)
+    return np.asarray(rows, dtype=np.float64).reshape(-1, 2 * grasps.q.shape[-1] + 1)
 
 
 def by_cost(ctx: PlanContext, xs: np.ndarray, fixed_grasp: bool = False) -> tuple[np.ndarray, list[TermReport]]:

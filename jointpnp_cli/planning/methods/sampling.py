@@ -33,7 +33,7 @@ from jointpnp_cli.planning.methods.base import (
     report,
     verdict,
 )
-from jointpnp_cli.planning.problem import N_ARM, Stage
+from jointpnp_cli.planning.problem import Stage
 from jointpnp_cli.planning.solver import solve
 
 
@@ -72,11 +72,12 @@ def _refine_best(ctx: PlanContext, xs: np.ndarray, reps: list[TermReport], t_ini
     pl, start = ctx.cfg.planning, time.perf_counter()
     ranked: list[tuple[tuple[bool, float], int, np.ndarray]] = []
     iterations = 0
+    n = ctx.kin.n
     for x, rep in zip(xs, reps, strict=True):
-        lo, hi = ctx.problem(Stage.PLACE, fixed_grasp=(x[N_ARM:-1], float(x[-1]))).bounds
-        box = (np.maximum(lo, x[:N_ARM] - pl.sampling_trust), np.minimum(hi, x[:N_ARM] + pl.sampling_trust))
-        prob = ctx.problem(Stage.PLACE, fixed_grasp=(x[N_ARM:-1], float(x[-1])), place_bounds=box)
-        res = solve(prob, x[None, :N_ARM], pl.solver, str(ctx.device))
+        lo, hi = ctx.problem(Stage.PLACE, fixed_grasp=(x[n:-1], float(x[-1]))).bounds
+        box = (np.maximum(lo, x[:n] - pl.sampling_trust), np.minimum(hi, x[:n] + pl.sampling_trust))
+        prob = ctx.problem(Stage.PLACE, fixed_grasp=(x[n:-1], float(x[-1])), place_bounds=box)
+        res = solve(prob, x[None, :n], pl.solver, str(ctx.device))
         iterations += res.outer_iterations
         pair = [(prob.full(res.x), report(ctx, prob.full(res.x))), (x, rep)]
         r, cand = min(((_rank_key(r, pl.solver.tol), c) for c, r in pair), key=lambda kc: kc[0])

@@ -27,7 +27,7 @@ from jointpnp_cli.planning.methods.base import (
     place_inits,
     rank_by_terms,
 )
-from jointpnp_cli.planning.problem import N_ARM, Stage
+from jointpnp_cli.planning.problem import Stage
 from jointpnp_cli.planning.solver import SolveResult, SolveStatus, solve, solve_ranked
 
 
@@ -45,7 +45,7 @@ def sequential(ctx: PlanContext) -> MethodResult:
     if not first.feasible:
         reason = f"grasp stage found no feasible grasp ({first.status.value})"
         return failed(SolveStatus.INFEASIBLE, reason, t_init, first.wall_time_s, **_counts(len(x0), first, stages))
-    q_grasp, preshape = first.x[:N_ARM], float(first.x[N_ARM])
+    q_grasp, preshape = first.x[: ctx.kin.n], float(first.x[ctx.kin.n])
     start = time.perf_counter()
     chosen = _grasps_from(ctx, q_grasp, preshape)
     places = place_inits(ctx, chosen, 2 * pl.place_candidates, per_grasp=pl.n_inits)[0]

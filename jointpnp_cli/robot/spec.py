@@ -1,0 +1,172 @@
+"""The robot as data: ``conf/robot/<name>.yaml`` (:class:`~jointpnp_cli.config.RobotConfig`, names only) and the
+robot's URDF (limits, velocities, efforts) → one frozen :class:`RobotSpec` per robot.
+
+The decision vector of the planner (DESIGN §4) is ``q_place`` (arm dof), ``q_grasp`` (arm dof) and the preshape
+(one angle when the hand has preshape joints, none for a parallel gripper): :attr:`RobotSpec.n_x`.
+"""
+
+from __future__ import annotations
+
+import functools
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+from jointpnp_cli.config import RobotConfig
+from jointpnp_cli.config.robots import DEFAULT_ROBOT, robot_config
+from jointpnp_cli.errors import InputError, Problem
+
+PACKAGE_DIR = Path(__file__).resolve().parents[1]
+
+
+@dataclass(frozen=True)
+class Joint:
+    """A movable joint of the URDF: rad (or m for a prismatic one), rad/s (m/s), N·m (N)."""
+
+    name: str
+    lower: float
+    upper: float
+    velocity: float
+    effort: float
+
+
+@dataclass(frozen=True)
+class HandSpec:
+    """The hand's joints by role: ``preshape`` (driven together by one angle), ``closing`` (actuated),
+    ``passive`` (springs, mimics)."""
+
+    preshape: tuple[Joint, ...]
+    closing: tuple[Joint, ...]
+    passive: tuple[Joint, ...]
+
+    @property
+    def joints(self) -> tuple[str, ...]:
+        return tuple(j.name for j in (*self.preshape, *self.closing, *self.passive))
+
+    @property
+    def n_preshape(self) -> int:
+        """Entries of the decision vector for the preshape: 1 with preshape joints, else 0."""
+        return 1 if self.preshape else 0
+
+    @property
+    def preshape_range(self) -> tuple[float, float]:
+        """The range of the preshape angle (that of the first preshape joint; (0, 0) without any)."""
+        return (self.preshape[0].lower, self.preshape[0].upper) if self.preshape else (0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    """One robot: its URDFs, its arm's joints (base to flange) with their limits, the named frames, its hand, the
+    link pairs the motion checker ignores, its home and the offset it is stowed at while the cameras sense."""
+
+    name: str
+    urdf: Path
+    hand_urdf: Path
+    arm: tuple[Joint, ...]
+    base_link: str
+    flange_link: str
+    grasp_link: str
+    hand: HandSpec
+    self_collision_exclusions: tuple[tuple[str, str], ...]
+    home: tuple[float, ...]
+    stow_offset: tuple[float, float, float]
+
+    @property
+    def arm_joints(self) -> tuple[str, ...]:
+        return tuple(j.name for j in self.arm)
+
+    @property
+    def n_arm(self) -> int:
+        return len(self.arm)
+
+    @property
+    def n_x(self) -> int:
+        """Size of the planner's decision vector: q_place, q_grasp, preshape."""
+        return 2 * self.n_arm + self.hand.n_preshape
+
+    @property
+    def lower(self) -> tuple[float, ...]:
+        return tuple(j.lower for j in self.arm)
+
+    @property
+    def upper(self) -> tuple[float, ...]:
+        return tuple(j.upper for j in self.arm)
+
+    @property
+    def velocity(self) -> tuple[float, ...]:
+        return tuple(j.velocity for j in self.arm)
+
+    @property
+    def effort(self) -> tuple[float, ...]:
+        return tuple(j.effort for j in self.arm)
+
+
+def robot_spec(cfg: RobotConfig) -> RobotSpec:
+    """The :class:`RobotSpec` of a robot config (an :class:`InputError` naming the field for a URDF that is not
+    there or lacks a named joint or link, or a home of the wrong length); one per distinct config."""
+    return _spec(
+        cfg.name, cfg.urdf, cfg.hand_urdf, tuple(cfg.arm_joints), cfg.base_link, cfg.flange_link, cfg.grasp_link,
+        tuple(cfg.hand.preshape), tuple(cfg.hand.closing), tuple(cfg.hand.passive),
+        tuple((str(a), str(b)) for a, b in cfg.self_collision_exclusions), tuple(float(v) for v in cfg.home),
+        tuple(float(v) for v in cfg.stow_offset),
+    )  # fmt: skip
+
+
+@functools.cache
+def _spec(
+    name: str, urdf: str, hand_urdf: str, arm_joints: tuple[str, ...], base_link: str, flange_link: str,
+    grasp_link: str, preshape: tuple[str, ...], closing: tuple[str, ...], passive: tuple[str, ...],
+    exclusions: tuple[tuple[str, str], ...], home: tuple[float, ...], stow_offset: tuple[float, ...],
+) -> RobotSpec:  # fmt: skip
+    source = f"conf/robot/{name}.yaml"
+    arm_path, hand_path = _path(urdf, source, "robot.urdf"), _path(hand_urdf, source, "robot.hand_urdf")
+    joints, links = urdf_joints(arm_path), urdf_links(arm_path)
+    problems = [
+        Problem(source, f"robot.{field}", f"a joint of {arm_path.name}", n)
+        for field, names in (("arm_joints", arm_joints), ("hand", preshape + closing + passive))
+        for n in names
+        if n not in joints
+    ]
+    named_links = (base_link, flange_link, grasp_link, *(n for pair in exclusions for n in pair))
+    problems += [Problem(source, "robot links", f"a link of {arm_path.name}", n) for n in named_links if n not in links]
+    if len(home) != len(arm_joints):
+        problems.append(Problem(source, "robot.home", f"{len(arm_joints)} angles, one per arm joint", str(list(home))))
+    if problems:
+        raise InputError(problems)
+    hand = HandSpec(*(tuple(joints[n] for n in names) for names in (preshape, closing, passive)))
+    return RobotSpec(
+        name, arm_path, hand_path, tuple(joints[n] for n in arm_joints), base_link, flange_link, grasp_link, hand,
+        exclusions, home, (stow_offset[0], stow_offset[1], stow_offset[2]),
+    )  # fmt: skip
+
+
+def load_robot(name: str = DEFAULT_ROBOT) -> RobotSpec:
+    """The spec of ``conf/robot/<name>.yaml``."""
+    return robot_spec(robot_config(name))
+
+
+def _path(value: str, source: str, field: str) -> Path:
+    path = Path(value) if Path(value).is_absolute() else PACKAGE_DIR / value
+    if not path.is_file():
+        raise InputError.single(source, field, "a URDF file (absolute, or relative to the package)", str(path))
+    return path
+
+
+def urdf_joints(path: Path) -> dict[str, Joint]:
+    """The movable joints of a URDF with their ``<limit>`` (a joint without one: unbounded, no velocity or effort
+    limit)."""
+    out = {}
+    for j in ET.parse(path).getroot().iter("joint"):
+        if j.get("type") in ("fixed", "floating", "planar"):
+            continue
+        lim = j.find("limit")
+        attrs = {} if lim is None else lim.attrib
+        value = {k: float(attrs.get(k, d)) for k, d in (("lower", "-inf"), ("upper", "inf"), ("velocity", "inf"),
+                                                        ("effort", "inf"))}  # fmt: skip
+        name = str(j.get("name"))
+        out[name] = Joint(name, **value)
+    return out
+
+
+def urdf_links(path: Path) -> set[str]:
+    return {str(link.get("name")) for link in ET.parse(path).getroot().iter("link")}
