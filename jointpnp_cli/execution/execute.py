@@ -324,7 +324,7 @@ def execute(
     offset = float(np.abs(world.arm_q() - start).max())
     if offset > 1e-6:
         world.set_arm(start)
-    hand = HandController(world.client, world.robot_id, world.cfg.sim.physics)
+    hand = HandController(world.client, world.robot_id, world.cfg.sim.physics, robot=world.robot_spec)
     hand.reset(motion.preshape)
     start_poses = world.object_poses()
     run = _Runner(world, hand, cfg.execution, pick, hook, max(1, hook_every))

@@ -31,7 +31,7 @@ from jointpnp_cli.config import GraspDataConfig
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.grasp.config_space import PRESHAPE_MAX, GraspConfig
 from jointpnp_cli.perception.object_frame import ObjectFrame
-from jointpnp_cli.robot import iiwa7_reflex as robot
+from jointpnp_cli.robot.hand_geometry import shell_below_palm
 
 # Grasp centre (between thumb and fingers, on the palm surface) along palm z from the palm origin (m), at the
 # power (0), tripod (π/3) and pinch (π/2) preshapes (grasp-physics.md §1.1 minus the palm's 0.015 offset).
@@ -132,11 +132,7 @@ def side_min_height(pinch: bool, cfg: GraspDataConfig) -> float:
     """Lowest palm height (m above the table) of a side grasp: the shell's extent below the palm origin
     (its half-width across palm y for power grasps, its finger-side end along palm z for a pinch, palm z
     down) plus ``side_clearance``."""
-    if pinch:
-        below = robot.SHELL_CENTER[0] + robot.SHELL_SIZE[0] / 2 - robot.PALM_IN_SHELL_XYZ[0]
-    else:
-        below = robot.SHELL_SIZE[1] / 2
-    return below + cfg.side_clearance
+    return shell_below_palm(pinch) + cfg.side_clearance
 
 
 def side_possible(dims: np.ndarray, table_z: float, cfg: GraspDataConfig) -> bool:

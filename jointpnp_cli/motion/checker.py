@@ -2,7 +2,7 @@
 
 :class:`MotionChecker` owns its own PyBullet DIRECT client (never the simulator's) holding
 
-* the arm + hand URDF (``robot.ARM_URDF``, implicit cylinders), the hand's swivels at the plan's preshape and the
+* the arm + hand URDF (the robot spec's, implicit cylinders), the hand's swivels at the plan's preshape and the
   fingers open (proximal and distal at 0) — or, while an object is carried, closed onto it;
 * the floor and the tables of the scene spec (known furniture) as boxes from the floor up to ``top_z``;
 * every sensed object as a convex hull of its cloud (built by :mod:`jointpnp_cli.motion.perceived_world`).
@@ -42,17 +42,15 @@ import numpy as np
 
 from jointpnp_cli.geometry import invert_transform, make_transform, matrix_to_quat
 from jointpnp_cli.motion.perceived_world import Hull, object_hull, table_hull
-from jointpnp_cli.robot import iiwa7_reflex as robot
+from jointpnp_cli.robot.spec import RobotSpec, load_robot, zero_pose_points
 from jointpnp_cli.scene.bullet import BulletClient, connect, pybullet
 from jointpnp_cli.scene.spec import TableSpec
 from jointpnp_cli.sim.world import FLOOR_Z
 
 SELF, FLOOR, TABLE_PREFIX = "self", "floor", "table:"
-EXCLUDED_SELF_PAIRS = ((robot.ARM_LINKS[5], robot.ARM_LINKS[7]),)  # see the module docstring
 FINGER_STEP, FINGER_MAX = 0.05, 2.2  # rad: closing the fingers onto a carried object in steps, at most this far
 CARRIED_INFLATION = 0.0  # m: the carried hull is not inflated (the obstacles it passes are: one margin per pair)
 CARRIED_MASS = 1.0  # kg: the pick object's body is dynamic so that Bullet checks it against the static world
-ARM_LOWER, ARM_UPPER = np.array(robot.ARM_LOWER), np.array(robot.ARM_UPPER)
 JointVector = Sequence[float] | np.ndarray  # (7,) arm joint angles, rad
 
 
@@ -84,7 +82,8 @@ class MotionChecker:
     """
 
     def __init__(self, tables: Sequence[TableSpec], hulls: Sequence[Hull], pick: str | None, preshape: float,
-                 margin: float) -> None:  # fmt: skip
+                 margin: float, robot: RobotSpec | None = None) -> None:  # fmt: skip
+        self.spec = robot or load_robot()
         self.client: BulletClient | None = connect()
         self.cid = self.client._client
         self.margin, self.pick = float(margin), pick
@@ -97,44 +96,47 @@ class MotionChecker:
         self.bodies = {h.name: self._add_hull(h, h.name == pick) for h in hulls}
         self.names.update({b: n for n, b in self.bodies.items()})
         self._carry: tuple[list[float], list[float]] | None = None  # object pose in the palm frame
-        self._closed_fingers: list[float] = [0.0, 0.0, 0.0]
+        self._closed_fingers = self._open_fingers()
         self.set_preshape(preshape)
 
     @classmethod
     def from_observation(cls, tables: Sequence[TableSpec], objects: Mapping[str, np.ndarray], pick: str,
-                         pick_frame: np.ndarray, preshape: float, margin: float) -> MotionChecker:  # fmt: skip
+                         pick_frame: np.ndarray, preshape: float, margin: float,
+                         robot: RobotSpec | None = None) -> MotionChecker:  # fmt: skip
         """From sensed world clouds (name → (N, 3)); the pick object's hull lives in ``pick_frame`` (4, 4)."""
         hulls = [object_hull(n, p, tables, pick_frame if n == pick else None) for n, p in objects.items() if len(p)]
-        return cls(tables, hulls, pick, preshape, margin)
+        return cls(tables, hulls, pick, preshape, margin, robot)
 
     # ------------------------------------------------------------------ construction
 
     def _load_robot(self) -> None:
         p, cid = pybullet, self.cid
         flags = p.URDF_USE_SELF_COLLISION | p.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT | p.URDF_USE_IMPLICIT_CYLINDER
-        self.robot = p.loadURDF(str(robot.ARM_URDF), useFixedBase=True, flags=flags, physicsClientId=cid)
+        spec = self.spec
+        self.robot = p.loadURDF(str(spec.urdf), useFixedBase=True, flags=flags, physicsClientId=cid)
         n = p.getNumJoints(self.robot, physicsClientId=cid)
         info = [p.getJointInfo(self.robot, j, physicsClientId=cid) for j in range(n)]
         self.joint = {i[1].decode(): i[0] for i in info}
-        self.link = {i[12].decode(): i[0] for i in info} | {robot.BASE_LINK: -1}
+        self.link = {i[12].decode(): i[0] for i in info} | {spec.base_link: -1}
         self.link_names = {v: k for k, v in self.link.items()}
-        self.arm = [self.joint[j] for j in robot.ARM_JOINTS]
+        self.arm = [self.joint[j] for j in spec.arm_joints]
+        self.lower, self.upper = np.array(spec.lower), np.array(spec.upper)
         self.movable = [i[0] for i in info if i[2] != p.JOINT_FIXED]
-        self.palm_link, self.flange_link = self.link[robot.PALM_LINK], self.link[robot.FLANGE_LINK]
+        self.palm_link, self.flange_link = self.link[spec.grasp_link], self.link[spec.flange_link]
         shaped = [-1, *range(n)]
         self.collision_links = [k for k in shaped if p.getCollisionShapeData(self.robot, k, physicsClientId=cid)]
-        self.hand_links = [self.link[name] for name in robot.HAND_LINKS if self.link[name] in self.collision_links]
+        self.hand_links = [self.link[name] for name in spec.hand.links if self.link[name] in self.collision_links]
         self.names[self.robot] = SELF
 
     def _group(self, link: int) -> int:
-        """Rigid group of a link: 0 base, k for arm link k (1…6), 7 for link 7 and the hand."""
-        for k, name in enumerate(robot.ARM_LINKS[:7]):
+        """Rigid group of a link: 0 base, k for arm link k (1 … dof − 1), dof for the last arm link and the hand."""
+        for k, name in enumerate((self.spec.base_link, *self.spec.arm_links[:-1])):
             if self.link[name] == link:
                 return k
-        return 7
+        return self.spec.n_arm
 
     def _filter_self_pairs(self) -> None:
-        excluded = {frozenset((self.link[a], self.link[b])) for a, b in EXCLUDED_SELF_PAIRS}
+        excluded = {frozenset((self.link[a], self.link[b])) for a, b in self.spec.self_collision_exclusions}
         links = self.collision_links
         self.self_pairs: list[tuple[int, int]] = []
         for i, a in enumerate(links):
@@ -181,14 +183,18 @@ class MotionChecker:
         self._set_hand()
 
     def _set_hand(self) -> None:
-        values = dict.fromkeys(robot.PRESHAPE_JOINTS, self.preshape)
-        closed = self._closed_fingers if self._carry is not None else [0.0, 0.0, 0.0]
-        values |= dict(zip(robot.PROXIMAL_JOINTS, closed, strict=True))
-        values |= dict.fromkeys(robot.DISTAL_JOINTS, 0.0)
+        hand = self.spec.hand
+        values = dict.fromkeys(hand.names("preshape"), self.preshape)
+        closed = self._closed_fingers if self._carry is not None else self._open_fingers()
+        values |= dict(zip(hand.names("closing"), closed, strict=True))
+        values |= dict.fromkeys(hand.names("passive"), 0.0)
         for name, v in values.items():
             pybullet.resetJointState(self.robot, self.joint[name], v, physicsClientId=self.cid)
         by_index = {self.joint[name]: v for name, v in values.items()}
-        self._hand_q = [float(by_index.get(j, 0.0)) for j in self.movable[7:]]
+        self._hand_q = [float(by_index.get(j, 0.0)) for j in self.movable[self.spec.n_arm :]]
+
+    def _open_fingers(self) -> list[float]:
+        return [0.0] * len(self.spec.hand.closing)
 
     def palm_pose(self, q: JointVector) -> np.ndarray:
         """Palm pose (4, 4) world at ``q``."""
@@ -229,7 +235,7 @@ class MotionChecker:
     def valid(self, q: JointVector, allow: Allowance = STRICT) -> bool:
         """Whether ``q`` (7,) is within the joint limits and free of collisions (under ``allow``)."""
         qa = np.asarray(q, dtype=float)
-        if np.any(qa < ARM_LOWER) or np.any(qa > ARM_UPPER):
+        if np.any(qa < self.lower) or np.any(qa > self.upper):
             return False
         return not self._contacts(qa, allow, first=True)
 
@@ -237,8 +243,8 @@ class MotionChecker:
         """Every offending contact at ``q``: (robot link or "carried", obstacle name, depth m), for diagnostics;
         a joint beyond its limit is reported as (joint name, "limit", excess rad)."""
         qa = np.asarray(q, dtype=float)
-        excess = np.maximum(ARM_LOWER - qa, qa - ARM_UPPER)
-        limits = [(robot.ARM_JOINTS[i], "limit", float(excess[i])) for i in np.flatnonzero(excess > 0)]
+        excess = np.maximum(self.lower - qa, qa - self.upper)
+        limits = [(self.spec.arm_joints[i], "limit", float(excess[i])) for i in np.flatnonzero(excess > 0)]
         return limits + self._contacts(qa, allow, first=False)
 
     def _contacts(self, q: np.ndarray, allow: Allowance, first: bool) -> list[tuple[str, str, float]]:
@@ -281,7 +287,7 @@ class MotionChecker:
         body = self.bodies[self.pick]
         for link in self.hand_links:
             pybullet.setCollisionFilterPair(body, self.robot, -1, link, 0, physicsClientId=self.cid)
-        self._closed_fingers = [0.0, 0.0, 0.0]
+        self._closed_fingers = self._open_fingers()
         self.set_q(q)
         self._close_fingers(body)
         self._apply_margins()
@@ -291,8 +297,8 @@ class MotionChecker:
         table stops a finger that would curl under the object, as the real one is stopped)."""
         p, cid = pybullet, self.cid
         stops = [body, *(b for b in self.names if b not in (self.robot, body))]
-        for k, joint in enumerate(robot.PROXIMAL_JOINTS):
-            links = [self.link[robot.PROXIMAL_LINKS[k]], self.link[robot.DISTAL_LINKS[k]]]
+        for k, (joint, finger) in enumerate(zip(self.spec.hand.names("closing"), self.spec.hand.fingers, strict=True)):
+            links = [self.link[name] for name in finger]
             angle = 0.0
             while angle + FINGER_STEP <= FINGER_MAX:
                 p.resetJointState(self.robot, self.joint[joint], angle + FINGER_STEP, physicsClientId=cid)
@@ -355,15 +361,18 @@ class MotionChecker:
         so that a joint step Δq moves no point more than Σ |Δq_i|·r_i. Chain length to the flange plus the
         farthest corner of the hand's (and carried hull's) bounding boxes from the flange at q = 0."""
         saved = [pybullet.getJointState(self.robot, j, physicsClientId=self.cid)[0] for j in self.arm]
-        self.set_q(np.zeros(7))
-        flange = np.array([0.0, 0.0, robot.FLANGE_Z])
+        p, cid = pybullet, self.cid
+        self.set_q(np.zeros(len(self.arm)))
+        joints, flange = zero_pose_points(self.spec)
+        arm_boxes = np.array([p.getAABB(self.robot, j, physicsClientId=cid) for j in self.arm])  # (dof, 2, 3)
+        radius = float((arm_boxes[:, 1, :2] - arm_boxes[:, 0, :2]).max() / 2)
         boxes = [pybullet.getAABB(self.robot, link, physicsClientId=self.cid) for link in self.hand_links]
         if self._carry is not None:
             boxes.append(pybullet.getAABB(self.bodies[str(self.pick)], -1, physicsClientId=self.cid))
         corners = np.array([[b[i][0], b[j][1], b[k][2]] for b in boxes for i in (0, 1) for j in (0, 1) for k in (0, 1)])
-        tool = max(float(np.linalg.norm(corners - flange, axis=1).max()), max(robot.ARM_LINK_RADII))
+        tool = max(float(np.linalg.norm(corners - flange, axis=1).max()), radius)
         self.set_q(saved)
-        return robot.FLANGE_Z - np.array(robot.ARM_JOINT_Z) + tool
+        return np.linalg.norm(flange - joints, axis=1) + tool
 
     def densify(self, path: np.ndarray, step: float) -> tuple[np.ndarray, np.ndarray]:
         """Joint-space linear interpolation of ``path`` (N, 7) such that no robot point moves more than ``step``

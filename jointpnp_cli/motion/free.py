@@ -32,7 +32,7 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from jointpnp_cli.config.schema.motion import MotionConfig
-from jointpnp_cli.motion.checker import ARM_LOWER, ARM_UPPER, STRICT, Allowance, JointVector, MotionChecker
+from jointpnp_cli.motion.checker import STRICT, Allowance, JointVector, MotionChecker
 
 WAYPOINT_STEP = 0.05  # rad: largest joint change between the waypoints of a free segment
 
@@ -65,11 +65,11 @@ class MotionError(Exception):
 # ----------------------------------------------------------------------------- OMPL plumbing
 
 
-def joint_space(lower: np.ndarray = ARM_LOWER, upper: np.ndarray = ARM_UPPER) -> ob.RealVectorStateSpace:
-    """The 7-D joint space within ``lower`` … ``upper`` (7,) rad (default: the URDF limits)."""
-    space = ob.RealVectorStateSpace(7)
-    bounds = ob.RealVectorBounds(7)
-    for i in range(7):
+def joint_space(lower: np.ndarray, upper: np.ndarray) -> ob.RealVectorStateSpace:
+    """The arm's joint space within ``lower`` … ``upper`` (dof,) rad (the checker's: the URDF limits)."""
+    space = ob.RealVectorStateSpace(len(lower))
+    bounds = ob.RealVectorBounds(len(lower))
+    for i in range(len(lower)):
         bounds.setLow(i, float(lower[i]))
         bounds.setHigh(i, float(upper[i]))
     space.setBounds(bounds)
@@ -221,7 +221,7 @@ class FreePlanner:
     def _solve_free(self, q0: np.ndarray, q1: np.ndarray, ok: Callable[[JointVector], bool],
                     resolution: float) -> np.ndarray | None:  # fmt: skip
         self._next_seed()
-        space = joint_space()
+        space = joint_space(self.checker.lower, self.checker.upper)
         ss = og.SimpleSetup(space)
         budget = CheckBudget(self.cfg.max_checks, self.cfg.time_limit)
         ss.setStateValidityChecker(budget.counted(lambda s: ok(s[0:7])))

@@ -33,6 +33,7 @@ from jointpnp_cli.motion.free import MotionError, tilt
 from jointpnp_cli.motion.straight import STRAIGHT_TILTS, StraightPlanner, anchor_zone
 from jointpnp_cli.motion.trajectory import PickPlaceMotion, Segment
 from jointpnp_cli.motion.transfer import TransferPlanner, UprightConstraint
+from jointpnp_cli.robot.spec import robot_spec
 
 __all__ = [
     "MotionError",
@@ -105,6 +106,7 @@ def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: C
     A plan that turns the object (SE(3), a stack) has different palm tilts at grasp and at place: its transfer is
     planned free, not orientation-held."""
     mcfg = cfg.motion if isinstance(cfg, Config) else cfg
+    robot = robot_spec(cfg.robot) if isinstance(cfg, Config) else None  # None: the default robot
     stages = _Stages()
     needed = (plan.q_grasp, plan.q_place, plan.palm_in_object, plan.object_pick, plan.object_place)
     if any(v is None for v in needed):
@@ -112,7 +114,7 @@ def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: C
     t = time.perf_counter()
     objects = {name: cloud.points for name, cloud in obs.objects.items()}
     with MotionChecker.from_observation(scene.tables, objects, obs.pick, plan.object_pick, float(plan.preshape or 0.0),
-                                        mcfg.margin) as checker:  # fmt: skip
+                                        mcfg.margin, robot) as checker:  # fmt: skip
         stages.times["checker"] = time.perf_counter() - t
         try:
             mp = MotionPlanner(checker, mcfg, seed)

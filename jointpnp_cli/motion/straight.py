@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from jointpnp_cli.motion.checker import ARM_LOWER, ARM_UPPER, STRICT, Allowance, JointVector, MotionChecker
+from jointpnp_cli.motion.checker import STRICT, Allowance, JointVector, MotionChecker
 from jointpnp_cli.motion.free import FreePlanner, MotionError
 
 LINE_TOL, TURN_TOL = 0.002, 0.01  # m, rad: a straight segment's palm stays this close to its line and orientation
@@ -43,7 +43,7 @@ def palm_ik(checker: MotionChecker, q: JointVector, pos: np.ndarray, rot: np.nda
     singular arm) they restart from ``q`` nudged by ``IK_NUDGE`` rad (fixed directions)."""
     start = np.asarray(q, dtype=float)
     for nudge in (np.zeros(7), *(IK_NUDGE * d for d in _NUDGES)):
-        x = _dls(checker, np.clip(start + nudge, ARM_LOWER, ARM_UPPER), pos, rot)
+        x = _dls(checker, np.clip(start + nudge, checker.lower, checker.upper), pos, rot)
         if x is not None:
             return x
     return None
@@ -57,7 +57,8 @@ def _dls(checker: MotionChecker, x: np.ndarray, pos: np.ndarray, rot: np.ndarray
         if np.linalg.norm(err[:3]) < IK_POS_TOL and np.linalg.norm(err[3:]) < IK_ROT_TOL:
             return x
         jac = checker.palm_jacobian(x)
-        x = np.clip(x + jac.T @ np.linalg.solve(jac @ jac.T + IK_DAMPING**2 * np.eye(6), err), ARM_LOWER, ARM_UPPER)
+        step = jac.T @ np.linalg.solve(jac @ jac.T + IK_DAMPING**2 * np.eye(6), err)
+        x = np.clip(x + step, checker.lower, checker.upper)
     return None
 
 

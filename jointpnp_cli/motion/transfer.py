@@ -22,7 +22,7 @@ import numpy as np
 from ompl import base as ob
 from ompl import geometric as og
 
-from jointpnp_cli.motion.checker import ARM_LOWER, ARM_UPPER, STRICT, JointVector, MotionChecker
+from jointpnp_cli.motion.checker import STRICT, JointVector, MotionChecker
 from jointpnp_cli.motion.free import (
     CheckBudget,
     FreePlanner,
@@ -116,8 +116,8 @@ class TransferPlanner(FreePlanner):
         Geodesics via both ends raised, or along projected joint-space lines, were tried and rarely helped."""
         cfg, ch = self.cfg, self.checker
         con, start, goal = self._manifold(q0, q1)
-        lower = np.maximum(ARM_LOWER, np.minimum(start, goal) - CONSTRAINED_PAD)
-        upper = np.minimum(ARM_UPPER, np.maximum(start, goal) + CONSTRAINED_PAD)
+        lower = np.maximum(ch.lower, np.minimum(start, goal) - CONSTRAINED_PAD)
+        upper = np.minimum(ch.upper, np.maximum(start, goal) + CONSTRAINED_PAD)
         css = ob.ProjectedStateSpace(joint_space(lower, upper), con)
         css.setDelta(cfg.constrained_delta)
         csi = ob.ConstrainedSpaceInformation(css)
@@ -136,7 +136,7 @@ class TransferPlanner(FreePlanner):
                 if attempt == 0:
                     continue
                 break
-            found = np.clip(found, ARM_LOWER, ARM_UPPER)  # OMPL's projections may overshoot a limit by ~1e-3 rad
+            found = np.clip(found, ch.lower, ch.upper)  # OMPL's projections may overshoot a limit by ~1e-3 rad
             path = waypoints(np.concatenate([q0[None], found, q1[None]]))
             problem = self.check_path(path, lambda t: STRICT, vertical, cfg.orientation_tol) or ""
             if not problem:

@@ -95,6 +95,14 @@ def _to_palm(p_shell: np.ndarray) -> np.ndarray:
     return (p_shell - t) @ rot
 
 
+def shell_below_palm(pinch: bool) -> float:
+    """How far (m) the shell reaches below the palm origin with the palm's z pointing down: for a pinch its
+    finger-side end along palm z, for a power grasp its half-width across palm y."""
+    if pinch:
+        return robot.SHELL_CENTER[0] + robot.SHELL_SIZE[0] / 2 - robot.PALM_IN_SHELL_XYZ[0]
+    return robot.SHELL_SIZE[1] / 2
+
+
 def _face_grid(lo: np.ndarray, hi: np.ndarray, axis: int, side: int, spacing: float) -> np.ndarray:
     """Grid points on one face (``axis`` fixed at ``lo`` or ``hi``) of the box ``lo``…``hi``."""
     u, v = (d for d in range(3) if d != axis)

@@ -12,9 +12,12 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from jointpnp_cli.config import RobotConfig
 from jointpnp_cli.config.robots import DEFAULT_ROBOT, robot_config
 from jointpnp_cli.errors import InputError, Problem
+from jointpnp_cli.geometry import make_transform, quat_from_euler
 
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 
@@ -33,15 +36,26 @@ class Joint:
 @dataclass(frozen=True)
 class HandSpec:
     """The hand's joints by role: ``preshape`` (driven together by one angle), ``closing`` (actuated),
-    ``passive`` (springs, mimics)."""
+    ``passive`` (springs, mimics); from the URDF: ``links`` (every link below the flange) and ``fingers`` (per
+    closing joint, the links it moves)."""
 
     preshape: tuple[Joint, ...]
     closing: tuple[Joint, ...]
     passive: tuple[Joint, ...]
+    links: tuple[str, ...]
+    fingers: tuple[tuple[str, ...], ...]
 
     @property
     def joints(self) -> tuple[str, ...]:
         return tuple(j.name for j in (*self.preshape, *self.closing, *self.passive))
+
+    def names(self, role: str) -> tuple[str, ...]:
+        """Joint names of one role: ``preshape``, ``closing`` or ``passive``."""
+        return tuple(j.name for j in getattr(self, role))
+
+    @property
+    def finger_links(self) -> tuple[str, ...]:
+        return tuple(link for finger in self.fingers for link in finger)
 
     @property
     def n_preshape(self) -> int:
@@ -63,6 +77,7 @@ class RobotSpec:
     urdf: Path
     hand_urdf: Path
     arm: tuple[Joint, ...]
+    arm_links: tuple[str, ...]  # the link each arm joint moves, base to flange side
     base_link: str
     flange_link: str
     grasp_link: str
@@ -133,10 +148,15 @@ def _spec(
         problems.append(Problem(source, "robot.home", f"{len(arm_joints)} angles, one per arm joint", str(list(home))))
     if problems:
         raise InputError(problems)
-    hand = HandSpec(*(tuple(joints[n] for n in names) for names in (preshape, closing, passive)))
+    tree = urdf_tree(arm_path)
+    hand = HandSpec(
+        preshape=tuple(joints[n] for n in preshape), closing=tuple(joints[n] for n in closing),
+        passive=tuple(joints[n] for n in passive), links=below(tree, flange_link),
+        fingers=tuple((tree.child[n], *below(tree, tree.child[n])) for n in closing),
+    )  # fmt: skip
     return RobotSpec(
-        name, arm_path, hand_path, tuple(joints[n] for n in arm_joints), base_link, flange_link, grasp_link, hand,
-        exclusions, home, (stow_offset[0], stow_offset[1], stow_offset[2]),
+        name, arm_path, hand_path, tuple(joints[n] for n in arm_joints), tuple(tree.child[n] for n in arm_joints),
+        base_link, flange_link, grasp_link, hand, exclusions, home, (stow_offset[0], stow_offset[1], stow_offset[2]),
     )  # fmt: skip
 
 
@@ -170,3 +190,66 @@ def urdf_joints(path: Path) -> dict[str, Joint]:
 
 def urdf_links(path: Path) -> set[str]:
     return {str(link.get("name")) for link in ET.parse(path).getroot().iter("link")}
+
+
+@dataclass(frozen=True)
+class LinkTree:
+    """A URDF's joint tree: ``child`` and ``parent`` link of every joint (by joint name), in file order."""
+
+    child: dict[str, str]
+    parent: dict[str, str]
+
+
+def urdf_tree(path: Path) -> LinkTree:
+    child, parent = {}, {}
+    for j in ET.parse(path).getroot().iter("joint"):
+        name, c, p = str(j.get("name")), j.find("child"), j.find("parent")
+        if c is not None and p is not None:
+            child[name], parent[name] = str(c.get("link")), str(p.get("link"))
+    return LinkTree(child, parent)
+
+
+def link_frames(path: Path) -> dict[str, np.ndarray]:
+    """Every link frame (4, 4) of a URDF in its root link's frame with every joint at 0 (float64, from the joint
+    origins)."""
+    root = ET.parse(path).getroot()
+    tree, origins = urdf_tree(path), {}
+    for j in root.iter("joint"):
+        o = j.find("origin")
+        xyz, rpy = (_floats(o.get(k, "0 0 0") if o is not None else "0 0 0") for k in ("xyz", "rpy"))
+        origins[str(j.get("name"))] = make_transform(xyz, quat_from_euler(*rpy))
+    top = next(str(link.get("name")) for link in root.iter("link") if link.get("name") not in tree.child.values())
+    frames = {top: np.eye(4)}
+    for joint, child in tree.child.items():  # file order: a parent before its children
+        if tree.parent[joint] in frames:
+            frames[child] = frames[tree.parent[joint]] @ origins[joint]
+    return frames
+
+
+def root_inertial_origin(path: Path) -> np.ndarray:
+    """The root link's centre of mass in its frame (3,): PyBullet's base frame sits there."""
+    root = ET.parse(path).getroot()
+    children = {str(c.get("link")) for c in root.iter("child")}
+    top = next(link for link in root.iter("link") if link.get("name") not in children)
+    origin = top.find("inertial/origin")
+    return np.array(_floats(origin.get("xyz", "0 0 0") if origin is not None else "0 0 0"))
+
+
+def _floats(text: str) -> list[float]:
+    return [float(v) for v in text.split()]
+
+
+def zero_pose_points(spec: RobotSpec) -> tuple[np.ndarray, np.ndarray]:
+    """World positions at q = 0 of the arm joints' origins (on their axes) ``(dof, 3)`` and of the flange ``(3,)``
+    (the base link is the world frame)."""
+    frames = link_frames(spec.urdf)
+    return np.array([frames[link][:3, 3] for link in spec.arm_links]), frames[spec.flange_link][:3, 3]
+
+
+def below(tree: LinkTree, link: str) -> tuple[str, ...]:
+    """Every link under ``link`` in ``tree`` (its subtree without it), in file order."""
+    found = {link}
+    for joint, parent in tree.parent.items():  # file order: a parent appears before its children
+        if parent in found:
+            found.add(tree.child[joint])
+    return tuple(c for c in tree.child.values() if c in found and c != link)

@@ -1,8 +1,8 @@
 """Hand actuation in PyBullet: preshape, close with a force limit, passive distals, open; state and contacts.
 
-:class:`HandController` drives the Reflex-like hand of any body that carries its joints (the arm + hand of
-``ARM_URDF`` or the floating ``HAND_URDF``), with the measured friction-grasp setting V4 of
-``reference/grasp-physics.md``:
+:class:`HandController` drives the hand of any body that carries its joints (the robot spec's arm + hand URDF
+or its floating hand URDF), its joints by role (preshape, closing, passive); for the Reflex-like hand with the
+measured friction-grasp setting V4 of ``reference/grasp-physics.md``:
 
 * swivels (preshape): POSITION_CONTROL to the preshape angle, 5 N·m;
 * proximals (all three, the thumb too): POSITION_CONTROL to 2.0 rad with a 2 N·m limit and 2 rad/s, kept
@@ -17,9 +17,9 @@ Queries: :meth:`HandController.state` (last command and joint angles, a :class:`
 last step), :meth:`~HandController.holds` (≥ 2 finger links on it) and :meth:`~HandController.touches`.
 
 :class:`FloatingHand` is the hand alone, held by a JOINT_FIXED constraint to the world (maxForce 300 N,
-gravity on), moved by changing the constraint's target every step. Pitfall handled here: PyBullet's base
-frame is the root link's *inertial* frame, which sits ``ADAPTER_COM`` from the adapter (flange) frame, so the
-constraint's parent pivot is −ADAPTER_COM and teleports add the offset back. Targets are given for the
+gravity on), moved by changing the constraint's target every step. Pitfall handled here: PyBullet's base frame is
+the root link's *inertial* frame, which sits at the root's centre of mass (from the URDF) off the adapter (flange)
+frame, so the constraint's parent pivot is minus that offset and teleports add it back. Targets are given for the
 ``palm`` frame (DESIGN §3: +x out of the palm, +z thumb → finger pair), world frame, m.
 """
 
@@ -34,7 +34,7 @@ from scipy.spatial.transform import Rotation, Slerp
 
 from jointpnp_cli.config import PhysicsConfig
 from jointpnp_cli.geometry import Pose, quat_from_euler, quat_to_matrix
-from jointpnp_cli.robot import iiwa7_reflex as robot
+from jointpnp_cli.robot.spec import RobotSpec, link_frames, load_robot, root_inertial_origin
 from jointpnp_cli.scene.bullet import pybullet
 
 StepHook = Callable[[], None]
@@ -92,16 +92,18 @@ def link_index(client: Any, body: int, name: str) -> int:
 class HandController:
     """Actuates the hand joints of ``body`` (see the module docstring); angles in rad, torques in N·m."""
 
-    def __init__(self, client: Any, body: int, physics: PhysicsConfig, settings: HandSettings | None = None):
+    def __init__(self, client: Any, body: int, physics: PhysicsConfig, settings: HandSettings | None = None,
+                 robot: RobotSpec | None = None):  # fmt: skip
         self.client, self.body, self.physics = client, body, physics
         self.settings = settings or HandSettings()
+        self.spec = hand = (robot or load_robot()).hand
         joints, links = _joint_tables(client, body)
-        self.preshape_joints = [joints[n] for n in robot.PRESHAPE_JOINTS]
-        self.proximal_joints = [joints[n] for n in robot.PROXIMAL_JOINTS]
-        self.distal_joints = [joints[n] for n in robot.DISTAL_JOINTS]
-        self.finger_links: dict[int, str] = {links[n]: n for n in (*robot.PROXIMAL_LINKS, *robot.DISTAL_LINKS)}
-        self.hand_links = [links[n] for n in robot.HAND_LINKS if n in links]
-        self._link_names = {links[n]: n for n in robot.HAND_LINKS if n in links}
+        self.preshape_joints = [joints[n] for n in hand.names("preshape")]
+        self.proximal_joints = [joints[n] for n in hand.names("closing")]
+        self.distal_joints = [joints[n] for n in hand.names("passive")]
+        self.finger_links: dict[int, str] = {links[n]: n for n in hand.finger_links}
+        self.hand_links = [links[n] for n in hand.links if n in links]
+        self._link_names = {links[n]: n for n in hand.links if n in links}
         self.preshape = 0.0
         self.command = "open"  # the last finger command: open | closed
         self._joint_states = client.getJointStates  # bound once: BulletClient's attribute lookup is slow
@@ -134,7 +136,7 @@ class HandController:
 
     def set_preshape(self, angle: float) -> None:
         """Command both swivels to ``angle`` ∈ [0, π/2] (0: parallel fingers, π/2: pinch)."""
-        self.preshape = float(np.clip(angle, *robot.PRESHAPE_RANGE))
+        self.preshape = float(np.clip(angle, *self.spec.preshape_range))
         for j in self.preshape_joints:
             self.client.setJointMotorControl2(
                 self.body, j, pybullet.POSITION_CONTROL, targetPosition=self.preshape, force=self.settings.swivel_force
@@ -260,32 +262,28 @@ def straight_line(start: Pose, goal: Pose, duration: float, dt: float) -> tuple[
 # ----------------------------------------------------------------------------- the floating hand
 
 
-def _palm_in_adapter() -> tuple[np.ndarray, np.ndarray]:
-    """(rotation (3, 3), translation (3,)) of the palm frame in the adapter (flange) frame, from robot.py."""
-    rot_sp = quat_to_matrix(quat_from_euler(*robot.PALM_IN_SHELL_RPY))
-    trans = np.array([0.0, 0.0, robot.SHELL_IN_FLANGE_Z]) + np.asarray(robot.PALM_IN_SHELL_XYZ)
-    return rot_sp, trans
-
-
 class FloatingHand:
-    """The hand alone (``HAND_URDF``) held by a fixed constraint; targets are palm poses in the world (m).
+    """The hand alone (the spec's ``hand_urdf``) held by a fixed constraint; targets are palm poses in the world (m).
 
     ``hand.controller`` actuates the fingers. :meth:`step` must be used instead of ``stepSimulation`` so that
     the constraint target and the distal springs are applied every step.
     """
 
     def __init__(
-        self, client: Any, physics: PhysicsConfig, palm_pose: Pose | None = None, settings: HandSettings | None = None
-    ):
+        self, client: Any, physics: PhysicsConfig, palm_pose: Pose | None = None, settings: HandSettings | None = None,
+        robot: RobotSpec | None = None,
+    ):  # fmt: skip
         self.client, self.dt = client, physics.time_step
         self.settings = settings or HandSettings()
-        self._rot_pa, self._t_pa = _palm_in_adapter()
-        self._com = np.asarray(robot.ADAPTER_COM, dtype=float)
+        spec = robot or load_robot()
+        palm = link_frames(spec.hand_urdf)[spec.grasp_link]  # in the hand's root (adapter = flange) frame
+        self._rot_pa, self._t_pa = palm[:3, :3], palm[:3, 3]
+        self._com = root_inertial_origin(spec.hand_urdf)
         palm_pose = palm_pose or Pose(np.array([0.0, 0.0, 1.5]), quat_from_euler(0.0, np.pi / 2, 0.0))
         pos, quat = self._adapter_of(palm_pose.position[None], palm_pose.quat[None])
         base = pos[0] + quat_to_matrix(quat[0]) @ self._com
         flags = pybullet.URDF_USE_INERTIA_FROM_FILE
-        self.body = int(client.loadURDF(str(robot.HAND_URDF), base.tolist(), quat[0].tolist(), flags=flags))
+        self.body = int(client.loadURDF(str(spec.hand_urdf), base.tolist(), quat[0].tolist(), flags=flags))
         self.constraint = int(
             client.createConstraint(
                 self.body, -1, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0], (-self._com).tolist(), pos[0].tolist(),
@@ -295,9 +293,9 @@ class FloatingHand:
         self._change, self._step_sim = client.changeConstraint, client.stepSimulation
         self._force = self.settings.mount_force
         self._set_target(pos[0], quat[0])
-        self.controller = HandController(client, self.body, physics, self.settings)
+        self.controller = HandController(client, self.body, physics, self.settings, spec)
         self.controller.reset(0.0)
-        self._palm_link = _joint_tables(client, self.body)[1][robot.PALM_LINK]
+        self._palm_link = _joint_tables(client, self.body)[1][spec.grasp_link]
         self._apply_target()
 
     def _adapter_of(self, palm_pos: np.ndarray, palm_quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

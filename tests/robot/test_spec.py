@@ -3,6 +3,7 @@ simulates with; a config that does not match its URDF is an input error naming t
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -15,7 +16,7 @@ from jointpnp_cli.config import compose
 from jointpnp_cli.config.robots import robot_config
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.robot import iiwa7_reflex as iiwa
-from jointpnp_cli.robot.spec import load_robot, robot_spec, urdf_joints
+from jointpnp_cli.robot.spec import load_robot, robot_spec, urdf_joints, urdf_links, urdf_tree
 
 ROOT = Path(__file__).resolve().parents[2]
 QUICKSTART = ROOT / "scenes" / "examples" / "quickstart.yaml"
@@ -70,3 +71,28 @@ def test_a_run_from_before_robots_were_data_loads_with_the_iiwa(tmp_path: Path) 
     assert set(own["robot"]) == {"home", "stow_offset"}
     cfg = load_run_config(ROOT / "docs" / "benchmark" / "unreachable_target")
     assert robot_spec(cfg.robot) == load_robot("iiwa7_reflex")
+
+
+# the frames and parts every hand has (DESIGN §3's palm frame, the arm's flange, a hand's shell): words, not names
+GENERIC = {"palm", "flange", "shell"}
+
+
+def test_no_module_outside_robot_names_a_joint_or_link_of_a_robot() -> None:
+    """Every joint and link name of every robot in conf/robot/ (its arm and hand URDFs) appears only in robot/."""
+    names: set[str] = set()
+    for path in (ROOT / "conf" / "robot").glob("*.yaml"):
+        spec = load_robot(path.stem)
+        for urdf in (spec.urdf, spec.hand_urdf):
+            names |= set(urdf_tree(urdf).child) | urdf_links(urdf)
+    assert {"iiwa_joint_4", "proximal_link_2", "hand_adapter"} <= names
+    word = re.compile(
+        r"(?<![\w.])(" + "|".join(sorted(map(re.escape, names - GENERIC), key=len, reverse=True)) + r")(?!\w)"
+    )
+    found = [
+        f"{path.relative_to(ROOT)}:{k}: {m.group(1)}"
+        for path in sorted((ROOT / "jointpnp_cli").rglob("*.py"))
+        if "robot" not in path.relative_to(ROOT / "jointpnp_cli").parts[:1]
+        for k, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+        for m in word.finditer(line)
+    ]
+    assert not found, "\n".join(found)
