@@ -172,6 +172,7 @@ def report(
                 "train": dataclasses.asdict(cfg.grasp.train),
                 "data": dataclasses.asdict(cfg.grasp.data),
             },
+            "robot": cfg.robot.name,
             "git_commit": git_commit(),
             "torch_version": torch.__version__,
             "python": platform.python_version(),
@@ -253,7 +254,7 @@ def write_outputs(
             "created",
         )
     }
-    path = save_checkpoint(model, out_dir / name, meta)
+    path = save_checkpoint(model, out_dir / name, meta, cfg.robot.name)
     result["checkpoint"] = _relative(path)
     result["checkpoint_mb"] = path.stat().st_size / 1e6
     json_path = path.with_suffix(".json")

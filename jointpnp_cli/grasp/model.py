@@ -34,6 +34,7 @@ from torch import Tensor, nn
 from jointpnp_cli.config import GraspModelConfig
 from jointpnp_cli.config.device import torch_device
 from jointpnp_cli.config.paths import REPO_ROOT
+from jointpnp_cli.config.robots import DEFAULT_ROBOT
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError, Problem
 from jointpnp_cli.geometry import euler_to_matrix_t
@@ -248,8 +249,11 @@ def load_grasp_model(cfg: Config) -> GraspModel:
     return load_checkpoint(checkpoint_path(cfg.grasp.model), torch_device(cfg))
 
 
-def save_checkpoint(model: GraspModel, path: Path, meta: dict[str, Any] | None = None) -> Path:
-    """Write ``model`` (float32 weights on the CPU, its architecture, normalisation) and ``meta`` to ``path``."""
+def save_checkpoint(
+    model: GraspModel, path: Path, meta: dict[str, Any] | None = None, robot: str = DEFAULT_ROBOT
+) -> Path:  # fmt: skip
+    """Write ``model`` (float32 weights on the CPU, its architecture, normalisation), the ``robot`` whose hand
+    its grasps were simulated with, and ``meta`` to ``path``."""
     state = {
         k: v.detach().to("cpu", torch.float32 if v.is_floating_point() else v.dtype).clone()
         for k, v in model.state_dict().items()
@@ -258,6 +262,7 @@ def save_checkpoint(model: GraspModel, path: Path, meta: dict[str, Any] | None =
         "format": CHECKPOINT_FORMAT,
         "version": CHECKPOINT_VERSION,
         "model_config": dataclasses.asdict(model.cfg),
+        "robot": robot,
         "state_dict": state,
         "meta": meta or {},
     }
@@ -301,12 +306,15 @@ def checkpoint_problems(cfg: Config) -> list[Problem]:
     if isinstance(found, tuple):
         return list(found)
     out = []
+    if cfg.robot.name != found.robot:
+        expected = f"{found.robot}, the robot whose hand the grasp model {path} was trained with (or its own one)"
+        out.append(Problem("config", "robot", expected, cfg.robot.name))
     if cfg.perception.voxel_dim != VOXEL_DIM:
         expected = f"{VOXEL_DIM}, the voxel grid of the grasp model {path}"
         out.append(Problem("config", "perception.voxel_dim", expected, str(cfg.perception.voxel_dim)))
     default = GraspModelConfig()
     for name in ARCHITECTURE:
-        mine, theirs = getattr(cfg.grasp.model, name), found.get(name)
+        mine, theirs = getattr(cfg.grasp.model, name), found.model.get(name)
         if mine != getattr(default, name) and mine != theirs:
             expected = f"{theirs}, as the checkpoint {path} was trained (or a checkpoint trained with {mine})"
             out.append(Problem("config", f"grasp.model.{name}", expected, str(mine)))
@@ -316,15 +324,24 @@ def checkpoint_problems(cfg: Config) -> list[Problem]:
 ARCHITECTURE = ("channels", "feature_dim", "object_hidden", "grasp_hidden", "head_hidden", "prior_hidden", "components")
 
 
+@dataclasses.dataclass(frozen=True)
+class _Trained:
+    """What a readable checkpoint was trained as: its ``model`` config and its ``robot``."""
+
+    model: dict[str, Any]
+    robot: str
+
+
 @functools.lru_cache(maxsize=8)
-def _checked(path: str, mtime_ns: int, size: int) -> dict[str, Any] | tuple[Problem, ...]:
-    """The checkpoint's model config once its weights load, else its problems (cached per file version)."""
+def _checked(path: str, mtime_ns: int, size: int) -> _Trained | tuple[Problem, ...]:
+    """The checkpoint's model config and robot once its weights load, else its problems (cached per file version).
+    A checkpoint written before robots were data names none: it was the iiwa7_reflex's."""
     try:
         blob = _read_blob(Path(path))
         _model_from(blob, path)
     except CheckpointError as exc:
         return tuple(exc.problems)
-    return dict(blob["model_config"])
+    return _Trained(dict(blob["model_config"]), str(blob.get("robot", DEFAULT_ROBOT)))
 
 
 def checkpoint_meta(path: Path | str) -> dict[str, Any]:

@@ -206,3 +206,17 @@ def test_incompatible_checkpoint_names_file_and_command(tmp_path: Path, damage: 
     with pytest.raises(CheckpointError) as info:
         load_checkpoint(path)
     assert str(path) in _message(info.value) and "pnp train-grasp" in _message(info.value)
+
+
+def test_a_checkpoint_of_another_robot_is_an_input_error_naming_robot(tmp_path: Path) -> None:
+    """A checkpoint records the robot whose hand it was trained with; serving another robot is refused up front."""
+    from jointpnp_cli.config import compose
+    from jointpnp_cli.grasp.model import checkpoint_problems
+
+    mine = save_checkpoint(_model(), tmp_path / "reflex.pt")  # the default robot's
+    theirs = save_checkpoint(_model(), tmp_path / "panda.pt", robot="panda")
+    assert torch.load(theirs, weights_only=False)["robot"] == "panda"
+    assert checkpoint_problems(compose([f"grasp.model.checkpoint={mine}"])) == []
+    problems = checkpoint_problems(compose([f"grasp.model.checkpoint={theirs}"]))
+    assert [(p.field, p.got) for p in problems] == [("robot", "iiwa7_reflex")]
+    assert "panda" in problems[0].expected
