@@ -196,7 +196,7 @@ class World:
             return
         c = self.client
         pos, quat = c.getBasePositionAndOrientation(self.robot_id)
-        c.resetBasePositionAndOrientation(self.robot_id, np.add(pos, self.cfg.robot.stow_offset), quat)
+        c.resetBasePositionAndOrientation(self.robot_id, np.add(pos, self.robot_spec.stow_offset), quat)
         try:
             yield
         finally:

@@ -39,5 +39,5 @@ def set_hand(world: Any, preshape: float) -> None:
     """Teleport the hand open: its preshape joints at ``preshape``, the closing and passive joints at 0."""
     hand = world.robot_spec.hand
     for name in hand.joints:
-        value = preshape if name in (j.name for j in hand.preshape) else 0.0
+        value = preshape if name in hand.names("preshape") else 0.0
         world.client.resetJointState(world.robot_id, world.joint_index[name], value)
