@@ -96,7 +96,7 @@ class MotionChecker:
         self.bodies = {h.name: self._add_hull(h, h.name == pick) for h in hulls}
         self.names.update({b: n for n, b in self.bodies.items()})
         self._carry: tuple[list[float], list[float]] | None = None  # object pose in the palm frame
-        self._closed_fingers = self._open_fingers()
+        self._closed_fingers = [0.0] * len(self.spec.hand.closing)
         self.set_preshape(preshape)
 
     @classmethod
@@ -185,16 +185,13 @@ class MotionChecker:
     def _set_hand(self) -> None:
         hand = self.spec.hand
         values = dict.fromkeys(hand.names("preshape"), self.preshape)
-        closed = self._closed_fingers if self._carry is not None else self._open_fingers()
+        closed = self._closed_fingers if self._carry is not None else [0.0] * len(self.spec.hand.closing)
         values |= dict(zip(hand.names("closing"), closed, strict=True))
         values |= dict.fromkeys(hand.names("passive"), 0.0)
         for name, v in values.items():
             pybullet.resetJointState(self.robot, self.joint[name], v, physicsClientId=self.cid)
         by_index = {self.joint[name]: v for name, v in values.items()}
         self._hand_q = [float(by_index.get(j, 0.0)) for j in self.movable[self.spec.n_arm :]]
-
-    def _open_fingers(self) -> list[float]:
-        return [0.0] * len(self.spec.hand.closing)
 
     def palm_pose(self, q: JointVector) -> np.ndarray:
         """Palm pose (4, 4) world at ``q``."""
@@ -287,7 +284,7 @@ class MotionChecker:
         body = self.bodies[self.pick]
         for link in self.hand_links:
             pybullet.setCollisionFilterPair(body, self.robot, -1, link, 0, physicsClientId=self.cid)
-        self._closed_fingers = self._open_fingers()
+        self._closed_fingers = [0.0] * len(self.spec.hand.closing)
         self.set_q(q)
         self._close_fingers(body)
         self._apply_margins()
@@ -357,19 +354,19 @@ class MotionChecker:
     # ------------------------------------------------------------------ dense re-checks
 
     def lever_arms(self) -> np.ndarray:
-        """(7,) m: for each joint an upper bound on the distance from its axis of any robot (or carried) point,
+        """(dof,) m: for each joint an upper bound on the distance from its axis of any robot (or carried) point,
         so that a joint step Δq moves no point more than Σ |Δq_i|·r_i. Chain length to the flange plus the
         farthest corner of the hand's (and carried hull's) bounding boxes from the flange at q = 0."""
-        saved = [pybullet.getJointState(self.robot, j, physicsClientId=self.cid)[0] for j in self.arm]
         p, cid = pybullet, self.cid
+        saved = [p.getJointState(self.robot, j, physicsClientId=cid)[0] for j in self.arm]
         self.set_q(np.zeros(len(self.arm)))
         joints, flange = zero_pose_points(self.spec)
-        arm_boxes = np.array([p.getAABB(self.robot, j, physicsClientId=cid) for j in self.arm])  # (dof, 2, 3)
-        radius = float((arm_boxes[:, 1, :2] - arm_boxes[:, 0, :2]).max() / 2)
-        boxes = [pybullet.getAABB(self.robot, link, physicsClientId=self.cid) for link in self.hand_links]
+        arm = np.array([p.getAABB(self.robot, j, physicsClientId=cid) for j in self.arm])  # (dof, 2, 3)
+        boxes = [p.getAABB(self.robot, link, physicsClientId=cid) for link in self.hand_links]
         if self._carry is not None:
-            boxes.append(pybullet.getAABB(self.bodies[str(self.pick)], -1, physicsClientId=self.cid))
+            boxes.append(p.getAABB(self.bodies[str(self.pick)], -1, physicsClientId=cid))
         corners = np.array([[b[i][0], b[j][1], b[k][2]] for b in boxes for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+        radius = float(np.ptp(arm[:, :, :2], axis=1).max() / 2)  # the arm links' widest half-width
         tool = max(float(np.linalg.norm(corners - flange, axis=1).max()), radius)
         self.set_q(saved)
         return np.linalg.norm(flange - joints, axis=1) + tool
