@@ -171,8 +171,8 @@ class _Runner:
         self.records.append(
             PhaseRecord(
                 ph.name, ph.steps * self.dt, time.perf_counter() - ph.wall0, self.world.object_poses(),
-                self.hand.finger_contacts(self.body), ph.err_max, math.sqrt(ph.err_sq / (7 * n)), ph.err_end,
-                self.palm_error(), ph.peak_speed, ph.pick_peak_speed,
+                self.hand.finger_contacts(self.body), ph.err_max, math.sqrt(ph.err_sq / (len(self.q_cmd) * n)),
+                ph.err_end, self.palm_error(), ph.peak_speed, ph.pick_peak_speed, self.palm_pose(),
             )
         )  # fmt: skip
         self._current = None

@@ -9,8 +9,15 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from jointpnp_cli.config.schema.motion import ExecutionConfig
-from jointpnp_cli.geometry import Pose
+from jointpnp_cli.geometry import Pose, invert_transform
+
+
+def in_palm(palm: Pose, obj: Pose) -> np.ndarray:
+    """The object's pose (4, 4) in the palm frame."""
+    return invert_transform(palm.matrix()) @ obj.matrix()
 
 
 @dataclass(frozen=True)
@@ -21,7 +28,8 @@ class PhaseRecord:
     joint's error at the end, ``tracking_end``; ``palm_error_m``: the palm's distance (m) from where the
     commanded joints would put it, at the phase end; ``peak_speed``: the fastest object's linear speed (m/s),
     sampled every ``execution.check_every`` steps (> ``execution.explosion_speed``: a simulation artefact, not a
-    real motion); ``pick_peak_speed``: the pick object's own, sampled alike."""
+    real motion); ``pick_peak_speed``: the pick object's own, sampled alike; ``palm``: the palm's world pose at the
+    phase end."""
 
     name: str
     sim_s: float
@@ -34,6 +42,7 @@ class PhaseRecord:
     palm_error_m: float
     peak_speed: float
     pick_peak_speed: float = 0.0
+    palm: Pose | None = None
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -103,6 +112,16 @@ class Execution:
             return float("nan")
         return float(((self.final_poses[self.pick].position - touchdown.poses[self.pick].position) ** 2).sum() ** 0.5)
 
+    def in_hand_change(self) -> tuple[float, float]:
+        """How the pick object moved in the hand from the end of the close to touchdown: ``(shift_m, turn_deg)`` of
+        its pose in the palm frame (NaN without both phases). A placement planned for the grasp lands off by this."""
+        close, touchdown = self.phase("close"), self.phase("touchdown")
+        if close is None or touchdown is None or close.palm is None or touchdown.palm is None:
+            return float("nan"), float("nan")
+        a, b = in_palm(close.palm, close.poses[self.pick]), in_palm(touchdown.palm, touchdown.poses[self.pick])
+        turn = np.degrees(np.arccos(np.clip((np.trace(a[:3, :3].T @ b[:3, :3]) - 1) / 2, -1.0, 1.0)))
+        return float(np.linalg.norm(a[:3, 3] - b[:3, 3])), float(turn)
+
     def _after_touchdown(self) -> tuple[PhaseRecord, ...]:
         names = [p.name for p in self.phases]
         return self.phases[names.index("touchdown") :] if "touchdown" in names else ()
@@ -118,5 +137,6 @@ class Execution:
             "wall_s": self.wall_s, "tracking_max_rad": self.tracking_max, "start_offset_rad": self.start_offset,
             "peak_speed_m_s": self.peak_speed, "exploded": self.exploded,
             "release_peak_speed_m_s": self.release_peak_speed, "release_shift_m": self.release_shift,
+            "in_hand_shift_m": self.in_hand_change()[0], "in_hand_turn_deg": self.in_hand_change()[1],
             "phases": [p.to_json() for p in self.phases],
         }  # fmt: skip

@@ -1,0 +1,31 @@
+"""The execution record's in-hand change: the pick object's pose in the palm frame from the close to touchdown."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from jointpnp_cli.execution.record import Execution, PhaseRecord
+from jointpnp_cli.geometry import Pose, quat_from_euler
+
+
+def _phase(name: str, palm: Pose, obj: Pose) -> PhaseRecord:
+    return PhaseRecord(name, 1.0, 0.1, {"box": obj}, (), 0.0, 0.0, 0.0, 0.0, 0.0, palm=palm)
+
+
+def test_in_hand_change_is_the_object_motion_in_the_palm_frame() -> None:
+    palm_close = Pose(np.array([0.5, 0.0, 0.3]), quat_from_euler(0.0, math.pi / 2, 0.0))
+    box_close = Pose(np.array([0.5, 0.0, 0.2]), quat_from_euler(0.0, 0.0, 0.0))
+    # transfer: palm and box move together by 0.3 m and 90° about z, then the box slips 2 cm down and tilts 10°
+    turn = Pose(np.zeros(3), quat_from_euler(0.0, 0.0, math.pi / 2)).matrix()
+    palm_down = Pose.from_matrix(turn @ palm_close.matrix())
+    box_down = Pose(np.array([0.0, 0.5, 0.18]), quat_from_euler(math.radians(10.0), 0.0, math.pi / 2))
+    phases = (_phase("close", palm_close, box_close), _phase("touchdown", palm_down, box_down))
+    ex = Execution("box", 0.0, {"box": box_close}, phases, {"box": box_down})
+    shift, turned = ex.in_hand_change()
+    assert shift == pytest.approx(0.02, abs=1e-9) and turned == pytest.approx(10.0, abs=1e-6)
+    assert ex.to_json()["in_hand_shift_m"] == pytest.approx(0.02, abs=1e-9)
+    no_touchdown = Execution("box", 0.0, {"box": box_close}, phases[:1], {"box": box_close})
+    assert all(math.isnan(v) for v in no_touchdown.in_hand_change())
