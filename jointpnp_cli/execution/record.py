@@ -14,6 +14,8 @@ import numpy as np
 from jointpnp_cli.config.schema.motion import ExecutionConfig
 from jointpnp_cli.geometry import Pose, invert_transform
 
+IN_HAND = ("in_hand_shift_m", "in_hand_turn_deg")
+
 
 def in_palm(palm: Pose, obj: Pose) -> np.ndarray:
     """The object's pose (4, 4) in the palm frame."""
@@ -112,15 +114,22 @@ class Execution:
             return float("nan")
         return float(((self.final_poses[self.pick].position - touchdown.poses[self.pick].position) ** 2).sum() ** 0.5)
 
-    def in_hand_change(self) -> tuple[float, float]:
-        """How the pick object moved in the hand from the end of the close to touchdown: ``(shift_m, turn_deg)`` of
-        its pose in the palm frame (NaN without both phases). A placement planned for the grasp lands off by this."""
-        close, touchdown = self.phase("close"), self.phase("touchdown")
-        if close is None or touchdown is None or close.palm is None or touchdown.palm is None:
+    def in_hand_change(self, until: str = "touchdown") -> tuple[float, float]:
+        """How the pick object moved in the hand from the end of the close to the end of phase ``until``:
+        ``(shift_m, turn_deg)`` of its pose in the palm frame (NaN without both phases). A placement planned for
+        the grasp lands off by its value at touchdown."""
+        close, later = self.phase("close"), self.phase(until)
+        if close is None or later is None or close.palm is None or later.palm is None:
             return float("nan"), float("nan")
-        a, b = in_palm(close.palm, close.poses[self.pick]), in_palm(touchdown.palm, touchdown.poses[self.pick])
+        a, b = in_palm(close.palm, close.poses[self.pick]), in_palm(later.palm, later.poses[self.pick])
         turn = np.degrees(np.arccos(np.clip((np.trace(a[:3, :3].T @ b[:3, :3]) - 1) / 2, -1.0, 1.0)))
         return float(np.linalg.norm(a[:3, 3] - b[:3, 3])), float(turn)
+
+    def _held(self, name: str) -> tuple[float, float]:
+        """:meth:`in_hand_change` until phase ``name`` if it comes at or after the close, else NaN."""
+        names = [p.name for p in self.phases]
+        held = "close" in names and names.index(name) >= names.index("close")
+        return self.in_hand_change(name) if held else (float("nan"), float("nan"))
 
     def _after_touchdown(self) -> tuple[PhaseRecord, ...]:
         names = [p.name for p in self.phases]
@@ -137,6 +146,6 @@ class Execution:
             "wall_s": self.wall_s, "tracking_max_rad": self.tracking_max, "start_offset_rad": self.start_offset,
             "peak_speed_m_s": self.peak_speed, "exploded": self.exploded,
             "release_peak_speed_m_s": self.release_peak_speed, "release_shift_m": self.release_shift,
-            "in_hand_shift_m": self.in_hand_change()[0], "in_hand_turn_deg": self.in_hand_change()[1],
-            "phases": [p.to_json() for p in self.phases],
+            **dict(zip(IN_HAND, self.in_hand_change(), strict=True)),
+            "phases": [p.to_json() | dict(zip(IN_HAND, self._held(p.name), strict=True)) for p in self.phases],
         }  # fmt: skip

@@ -26,6 +26,8 @@ def test_in_hand_change_is_the_object_motion_in_the_palm_frame() -> None:
     ex = Execution("box", 0.0, {"box": box_close}, phases, {"box": box_down})
     shift, turned = ex.in_hand_change()
     assert shift == pytest.approx(0.02, abs=1e-9) and turned == pytest.approx(10.0, abs=1e-6)
-    assert ex.to_json()["in_hand_shift_m"] == pytest.approx(0.02, abs=1e-9)
+    out = ex.to_json()
+    assert out["in_hand_shift_m"] == pytest.approx(0.02, abs=1e-9)
+    assert [p["in_hand_shift_m"] for p in out["phases"]] == [0.0, pytest.approx(0.02, abs=1e-9)]  # per phase
     no_touchdown = Execution("box", 0.0, {"box": box_close}, phases[:1], {"box": box_close})
     assert all(math.isnan(v) for v in no_touchdown.in_hand_change())
