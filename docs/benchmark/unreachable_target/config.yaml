@@ -56,6 +56,35 @@ sdf:
   clip_at_table: true
   device: auto
 robot:
+  name: iiwa7_reflex
+  urdf: assets/iiwa7_reflex.urdf
+  hand_urdf: assets/reflex_hand.urdf
+  arm_joints:
+  - iiwa_joint_1
+  - iiwa_joint_2
+  - iiwa_joint_3
+  - iiwa_joint_4
+  - iiwa_joint_5
+  - iiwa_joint_6
+  - iiwa_joint_7
+  base_link: iiwa_link_0
+  flange_link: flange
+  grasp_link: palm
+  hand:
+    preshape:
+    - preshape_1
+    - preshape_2
+    closing:
+    - proximal_1
+    - proximal_2
+    - proximal_3
+    passive:
+    - distal_1
+    - distal_2
+    - distal_3
+  self_collision_exclusions:
+  - - iiwa_link_5
+    - iiwa_link_7
   home:
   - 0.0
   - 0.35
@@ -315,6 +344,7 @@ outcome:
   height_tol: 0.02
 pipeline:
   motion_retries: 3
+  pictures: final
   video: none
   video_fps: 10.0
   video_width: 480
