@@ -198,8 +198,8 @@ RELEASE_FAILURES = frozenset(
 class ReleaseSummary:
     """How one suite × method's releases went: ``touched`` trials reached touchdown (their release columns are
     set), ``quiet`` of them kept the object's peak speed ≤ :data:`QUIET_RELEASE_M_S`; spreads of the peak speed
-    (m/s) and the shift (m) from touchdown to the end of settling; ``failures``: trials lost to the release
-    (:data:`RELEASE_FAILURES`) out of ``n``."""
+    (m/s) and the shift (m) from touchdown to the end of settling, of the object's turn in the hand from the close
+    to touchdown (°); ``failures``: trials lost to the release (:data:`RELEASE_FAILURES`) out of ``n``."""
 
     suite: str
     method: str
@@ -208,6 +208,7 @@ class ReleaseSummary:
     quiet: int
     peak: Spread
     shift: Spread
+    in_hand_turn: Spread
     failures: int
 
 
@@ -221,6 +222,7 @@ def summarize_release(suite: str, method: str, rows: list[TrialRecord]) -> Relea
         quiet=sum(p <= QUIET_RELEASE_M_S for p in peaks),
         peak=spread(peaks),
         shift=spread(r.release_shift_m for r in rows),
+        in_hand_turn=spread(r.in_hand_turn_deg for r in rows),
         failures=sum((r.failure_stage.value, r.failure_reason) in RELEASE_FAILURES for r in rows),
     )
 

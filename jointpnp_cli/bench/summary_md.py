@@ -139,14 +139,16 @@ def _release(summaries: list[ReleaseSummary]) -> list[str]:
             rate(r.quiet, r.touched),
             f"{r.peak.median:.3f}" if r.peak.n else NO,
             f"{1000 * r.shift.median:.1f}" if r.shift.n else NO,
+            f"{r.in_hand_turn.median:.1f}" if r.in_hand_turn.n else NO,
             rate(r.failures, r.n),
         ]
         for r in summaries
     ]
     header = ["method", "reached touchdown", f"quiet (peak ≤ {QUIET_RELEASE_M_S} m/s)", "peak speed median (m/s)",
-              "shift median (mm)", "lost to the release"]  # fmt: skip
+              "shift median (mm)", "in-hand turn median (°)", "lost to the release"]  # fmt: skip
     note = ("Peak speed and shift of the placed object from touchdown to the end of settling "
-            "(`release_peak_speed_m_s`, `release_shift_m`); lost to the release: "
+            "(`release_peak_speed_m_s`, `release_shift_m`); in-hand turn: how far the object turned in the hand from "
+            "the close to touchdown (`in_hand_turn_deg`); lost to the release: "
             + ", ".join(f"`{r}` at {st}" for st, r in sorted(RELEASE_FAILURES)) + ".")  # fmt: skip
     return ["### Release", "", *table(header, rows), "", note, ""]
 

@@ -106,6 +106,8 @@ class TrialRecord:
     failed_step: int = -1  # index of the step that failed (-1: none failed)
     release_peak_speed_m_s: float = math.nan  # the pick object's peak speed from touchdown to the end of settling
     release_shift_m: float = math.nan  # its displacement over the same span (m)
+    in_hand_shift_m: float = math.nan  # how far the pick object moved in the hand from the close to touchdown (m)
+    in_hand_turn_deg: float = math.nan  # … and how far it turned (°): a placement planned for the grasp is off by it
 
     def __post_init__(self) -> None:  # a plain string (a CSV cell) becomes its enum; an unknown one is an error
         object.__setattr__(self, "status", TrialStatus(self.status))

@@ -61,6 +61,8 @@ def sequence_record(base: TrialRecord, steps: Sequence[TrialRecord], length: int
         max_violation=_max(s.max_violation for s in steps),
         release_peak_speed_m_s=_max(s.release_peak_speed_m_s for s in steps),
         release_shift_m=_max(s.release_shift_m for s in steps),
+        in_hand_shift_m=_max(s.in_hand_shift_m for s in steps),
+        in_hand_turn_deg=_max(s.in_hand_turn_deg for s in steps),
         steps=length,
         steps_grasped=grasped,
         steps_placed=placed,

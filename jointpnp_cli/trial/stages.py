@@ -159,6 +159,8 @@ def _execute(
         knocked_over=len(outcome.knocked_over),
         release_peak_speed_m_s=result.execution.release_peak_speed,
         release_shift_m=result.execution.release_shift,
+        in_hand_shift_m=result.execution.in_hand_change()[0],
+        in_hand_turn_deg=result.execution.in_hand_change()[1],
         target_distance_m=_target_distance(scene, outcome.object_pose),
     )
 

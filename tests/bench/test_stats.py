@@ -71,12 +71,15 @@ def test_release_summary_counts_touchdowns_quiet_releases_and_release_failures()
     """Four trials by hand: two reached touchdown (peaks 0.02 and 0.3 m/s: one quiet), one fell over after the
     release, one never got there (a drop in transfer: no release columns, not a release failure)."""
 
-    def row(k: int, peak: float, shift: float, stage: str, reason: str) -> TrialRecord:
+    def row(k: int, peak: float, shift: float, turn: float, stage: str, reason: str) -> TrialRecord:
         return TrialRecord("s", f"s_{k}", "joint", 0, k, TrialStatus.OK if not reason else TrialStatus.EXEC_FAILED,
-                           FailureStage(stage), reason, release_peak_speed_m_s=peak, release_shift_m=shift)  # fmt: skip
+                           FailureStage(stage), reason, release_peak_speed_m_s=peak, release_shift_m=shift,
+                           in_hand_turn_deg=turn)  # fmt: skip
 
-    rows = [row(0, 0.02, 0.001, "", ""), row(1, 0.3, 0.04, "place", "fell_over"),
-            row(2, math.nan, math.nan, "transfer", "dropped_in_transfer"), row(3, 0.01, 0.003, "", "")]  # fmt: skip
+    nan = math.nan
+    rows = [row(0, 0.02, 0.001, 3.0, "", ""), row(1, 0.3, 0.04, 40.0, "place", "fell_over"),
+            row(2, nan, nan, nan, "transfer", "dropped_in_transfer"), row(3, 0.01, 0.003, 5.0, "", "")]  # fmt: skip
     (r,) = release_summaries(rows)
     assert (r.n, r.touched, r.quiet, r.failures) == (4, 3, 2, 1)
     assert r.peak.median == pytest.approx(0.02) and r.shift.median == pytest.approx(0.003)
+    assert (r.in_hand_turn.n, r.in_hand_turn.median) == (3, 5.0)  # the drop in transfer never touched down
