@@ -22,12 +22,11 @@ def robot_config(name: str = DEFAULT_ROBOT) -> RobotConfig:
 
 
 @functools.cache
-def _values(name: str) -> Any:
+def _values(name: str) -> dict[str, Any]:
+    """The file's values without its Hydra ``defaults`` list (read once; merging does not change it)."""
     path = CONF_DIR / "robot" / f"{name}.yaml"
     if not path.is_file():
         raise InputError.single(str(path), "robot", "a robot config in conf/robot/", name)
-    node = OmegaConf.load(path)
-    values = OmegaConf.to_container(node)
+    values = OmegaConf.to_container(OmegaConf.load(path))
     assert isinstance(values, dict), path
-    values.pop("defaults", None)
-    return OmegaConf.create(values)
+    return {str(k): v for k, v in values.items() if k != "defaults"}

@@ -167,12 +167,12 @@ class _Runner:
     def end(self) -> None:
         ph = self._current
         assert ph is not None
-        n = max(ph.steps, 1)
+        n, palm = max(ph.steps, 1), self.palm_pose()
         self.records.append(
             PhaseRecord(
                 ph.name, ph.steps * self.dt, time.perf_counter() - ph.wall0, self.world.object_poses(),
                 self.hand.finger_contacts(self.body), ph.err_max, math.sqrt(ph.err_sq / (len(self.q_cmd) * n)),
-                ph.err_end, self.palm_error(), ph.peak_speed, ph.pick_peak_speed, self.palm_pose(),
+                ph.err_end, self.palm_error(palm), ph.peak_speed, ph.pick_peak_speed, palm,
             )
         )  # fmt: skip
         self._current = None
@@ -183,14 +183,15 @@ class _Runner:
         state = self.client.getLinkState(self.robot, self.palm_link, computeForwardKinematics=True)
         return Pose(np.array(state[4]), np.array(state[5]))
 
-    def palm_error(self) -> float:
-        """Distance (m) of the palm from where the commanded joint angles put it (torch FK of the same URDF)."""
+    def palm_error(self, palm: Pose) -> float:
+        """Distance (m) of the palm (its pose ``palm`` now) from where the commanded joint angles put it (torch FK
+        of the same URDF)."""
         import torch
 
         with torch.no_grad():
             q = torch.as_tensor(self.q_cmd, dtype=torch.float64)
             target = arm_kinematics(self.world.robot_spec).fk(q)[:3, 3].numpy()
-        return float(np.linalg.norm(target - self.palm_pose().position))
+        return float(np.linalg.norm(target - palm.position))
 
     def object_in_palm(self) -> np.ndarray:
         palm, obj = self.palm_pose(), self.world.object_pose(self.pick)

@@ -147,6 +147,7 @@ def _execute(
     if recorder is not None and out_dir is not None and keep_video(cfg, outcome.place_success):
         with timed(times, "render"):
             result.files += [p for p in [recorder.write(out_dir / "execution.mp4")] if p is not None]
+    in_hand = result.execution.in_hand_change()
     result.record = replace(
         result.record,
         grasp_success=outcome.grasp_success,
@@ -159,8 +160,8 @@ def _execute(
         knocked_over=len(outcome.knocked_over),
         release_peak_speed_m_s=result.execution.release_peak_speed,
         release_shift_m=result.execution.release_shift,
-        in_hand_shift_m=result.execution.in_hand_change()[0],
-        in_hand_turn_deg=result.execution.in_hand_change()[1],
+        in_hand_shift_m=in_hand[0],
+        in_hand_turn_deg=in_hand[1],
         target_distance_m=_target_distance(scene, outcome.object_pose),
     )
 
