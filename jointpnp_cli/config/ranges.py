@@ -181,6 +181,12 @@ RANGES: dict[str, Range] = {
     "outcome.knocked_shift": _pos(M), "outcome.height_tol": _pos(M),
     "pipeline.motion_retries": COUNT, "pipeline.video_fps": _pos("frames/s"), "pipeline.video_width": COUNT,
     "pipeline.video_height": COUNT,
+    "robot.hand.control.preshape_force": _pos(), "robot.hand.control.close_force": _pos(),
+    "robot.hand.control.close_velocity": _pos(), "robot.hand.control.open_force": _pos(),
+    "robot.hand.control.open_velocity": _pos(), "robot.hand.control.relax_force": _nonneg(),
+    "robot.hand.control.release_angle": _nonneg(), "robot.hand.control.release_velocity": _pos(),
+    "robot.hand.control.passive_friction": _nonneg(), "robot.hand.control.passive_spring": _nonneg(),
+    "robot.hand.control.mount_force": _pos("N"),
 }  # fmt: skip
 
 _ANY = Range()
@@ -189,6 +195,8 @@ LISTS: dict[str, ListRange] = {
     "sim.render.target": ListRange(Range(unit=M), length=3),
     "robot.home": ListRange(Range(-math.pi * 2, math.pi * 2, unit=RAD), min_len=1),  # one per arm joint: robot/spec
     "robot.stow_offset": ListRange(Range(unit=M), length=3),
+    "robot.grasp_frame.xyz": ListRange(Range(unit=M), length=3),
+    "robot.grasp_frame.rpy": ListRange(Range(-math.pi * 2, math.pi * 2, unit=RAD), length=3),
     "scenes.unreachable_target.clutter_levels": ListRange(COUNT0, min_len=1),
     "scenes.unreachable_target.pick_radius": ListRange(_pos(M), length=2, ordered=True),
     "scenes.unreachable_target.clutter_band": ListRange(_pos(M), length=2, ordered=True),
@@ -214,5 +222,7 @@ UNBOUNDED: dict[str, str] = {
     "planning.table_clearance": "a signed distance (m): negative allows the palm into the table",
     "planning.finger_table_clearance": "a signed distance (m): the finger sweeps over-reach, so negative by default",
     "planning.prior_free_sd": "a signed distance threshold (m) on the scene SDF: negative counts only deep cells",
+    "robot.hand.control.close_target": "a joint position (rad or m) of the closing joints, either side of open",
+    "robot.hand.control.open_target": "a joint position (rad or m) of the closing joints, either side of closed",
     "outcome.region_margin": "a signed distance (m): positive widens the region, negative shrinks it",
 }

@@ -3,7 +3,7 @@
 :class:`MotionChecker` owns its own PyBullet DIRECT client (never the simulator's) holding
 
 * the arm + hand URDF (the robot spec's, implicit cylinders), the hand's swivels at the plan's preshape and the
-  fingers open (proximal and distal at 0) — or, while an object is carried, closed onto it;
+  fingers open (closing joints at the hand's open target, passive ones at 0) — or, while an object is carried, closed onto it;
 * the floor and the tables of the scene spec (known furniture) as boxes from the floor up to ``top_z``;
 * every sensed object as a convex hull of its cloud (built by :mod:`jointpnp_cli.motion.perceived_world`).
 
@@ -185,7 +185,7 @@ class MotionChecker:
     def _set_hand(self) -> None:
         hand = self.spec.hand
         values = dict.fromkeys(hand.names("preshape"), self.preshape)
-        closed = self._closed_fingers if self._carry is not None else [0.0] * len(self.spec.hand.closing)
+        closed = self._closed_fingers if self._carry is not None else [hand.control.open_target] * len(hand.closing)
         values |= dict(zip(hand.names("closing"), closed, strict=True))
         values |= dict.fromkeys(hand.names("passive"), 0.0)
         for name, v in values.items():
@@ -208,20 +208,21 @@ class MotionChecker:
         return np.array(pybullet.getMatrixFromQuaternion(quat)).reshape(3, 3)
 
     def palm_jacobian(self, q: JointVector) -> np.ndarray:
-        """Geometric palm Jacobian (6, 7) at ``q``: linear (m/rad) over angular (world frame) rows."""
+        """Geometric palm Jacobian (6, dof) at ``q``: linear (m/rad) over angular (world frame) rows."""
         pos = [float(v) for v in q] + self._hand_q
         zeros = [0.0] * len(pos)
         lin, ang = pybullet.calculateJacobian(self.robot, self.palm_link, [0.0, 0.0, 0.0], pos, zeros, zeros,
                                               physicsClientId=self.cid)  # fmt: skip
-        return np.vstack([np.asarray(lin)[:, :7], np.asarray(ang)[:, :7]])
+        n = self.spec.n_arm
+        return np.vstack([np.asarray(lin)[:, :n], np.asarray(ang)[:, :n]])
 
     def joint_axes(self, q: JointVector) -> np.ndarray:
-        """World directions (3, 7) of the arm's joint axes at ``q`` (the angular rows of the Jacobian)."""
+        """World directions (3, dof) of the arm's joint axes at ``q`` (the angular rows of the Jacobian)."""
         pos = [*map(float, q), *self._hand_q]
         zeros = [0.0] * len(pos)
         ang = pybullet.calculateJacobian(self.robot, self.palm_link, [0.0, 0.0, 0.0], pos, zeros, zeros,
                                          physicsClientId=self.cid)[1]  # fmt: skip
-        return np.array(ang)[:, :7]
+        return np.array(ang)[:, : self.spec.n_arm]
 
     def vertical_in_palm(self, q: JointVector) -> np.ndarray:
         """The world vertical (3,) expressed in the palm frame at ``q`` (Rᵀ e_z, the last row of R)."""

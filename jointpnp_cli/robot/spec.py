@@ -7,19 +7,23 @@ The decision vector of the planner (DESIGN §4) is ``q_place`` (arm dof), ``q_gr
 
 from __future__ import annotations
 
-import functools
+import copy
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pybullet_data
 
 from jointpnp_cli.config import RobotConfig
+from jointpnp_cli.config.schema.sim import HandControlConfig
 from jointpnp_cli.config.robots import DEFAULT_ROBOT, robot_config
 from jointpnp_cli.errors import InputError, Problem
 from jointpnp_cli.geometry import make_transform, quat_from_euler
+from jointpnp_cli.robot.derived import derive_urdfs
 
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
+PYBULLET_DATA = "pybullet_data/"  # a URDF path with this prefix lies in PyBullet's data folder
 
 
 @dataclass(frozen=True)
@@ -33,17 +37,18 @@ class Joint:
     effort: float
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class HandSpec:
     """The hand's joints by role: ``preshape`` (driven together by one angle), ``closing`` (actuated),
     ``passive`` (springs, mimics); from the URDF: ``links`` (every link below the flange) and ``fingers`` (per
-    closing joint, the links it moves)."""
+    closing joint, the links it moves); ``control``: how they are driven (a copy of the config's)."""
 
     preshape: tuple[Joint, ...]
     closing: tuple[Joint, ...]
     passive: tuple[Joint, ...]
     links: tuple[str, ...]
     fingers: tuple[tuple[str, ...], ...]
+    control: HandControlConfig
 
     @property
     def joints(self) -> tuple[str, ...]:
@@ -68,10 +73,11 @@ class HandSpec:
         return (self.preshape[0].lower, self.preshape[0].upper) if self.preshape else (0.0, 0.0)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class RobotSpec:
     """One robot: its URDFs, its arm's joints (base to flange) with their limits, the named frames, its hand, the
-    link pairs the motion checker ignores, its home and the offset it is stowed at while the cameras sense."""
+    link pairs the motion checker ignores, its home and the offset it is stowed at while the cameras sense.
+    Compared and hashed by identity: :func:`robot_spec` makes one per distinct config."""
 
     name: str
     urdf: Path
@@ -116,47 +122,49 @@ class RobotSpec:
         return tuple(j.effort for j in self.arm)
 
 
+_SPECS: dict[str, RobotSpec] = {}
+
+
 def robot_spec(cfg: RobotConfig) -> RobotSpec:
     """The :class:`RobotSpec` of a robot config (an :class:`InputError` naming the field for a URDF that is not
     there or lacks a named joint or link, or a home of the wrong length); one per distinct config."""
-    return _spec(
-        cfg.name, cfg.urdf, cfg.hand_urdf, tuple(cfg.arm_joints), cfg.base_link, cfg.flange_link, cfg.grasp_link,
-        tuple(cfg.hand.preshape), tuple(cfg.hand.closing), tuple(cfg.hand.passive),
-        tuple((str(a), str(b)) for a, b in cfg.self_collision_exclusions), tuple(float(v) for v in cfg.home),
-        tuple(float(v) for v in cfg.stow_offset),
-    )  # fmt: skip
+    key = repr(cfg)
+    if key not in _SPECS:
+        _SPECS[key] = _spec(cfg)
+    return _SPECS[key]
 
 
-@functools.cache
-def _spec(
-    name: str, urdf: str, hand_urdf: str, arm_joints: tuple[str, ...], base_link: str, flange_link: str,
-    grasp_link: str, preshape: tuple[str, ...], closing: tuple[str, ...], passive: tuple[str, ...],
-    exclusions: tuple[tuple[str, str], ...], home: tuple[float, ...], stow_offset: tuple[float, ...],
-) -> RobotSpec:  # fmt: skip
-    source = f"conf/robot/{name}.yaml"
-    arm_path, hand_path = _path(urdf, source, "robot.urdf"), _path(hand_urdf, source, "robot.hand_urdf")
+def _spec(cfg: RobotConfig) -> RobotSpec:
+    source = f"conf/robot/{cfg.name}.yaml"
+    arm_path, hand_path = _urdfs(cfg, source)
     joints, links = urdf_joints(arm_path), urdf_links(arm_path)
+    roles = cfg.hand.preshape + cfg.hand.closing + cfg.hand.passive
     problems = [
         Problem(source, f"robot.{field}", f"a joint of {arm_path.name}", n)
-        for field, names in (("arm_joints", arm_joints), ("hand", preshape + closing + passive))
+        for field, names in (("arm_joints", cfg.arm_joints), ("hand", roles))
         for n in names
         if n not in joints
     ]
-    named_links = (base_link, flange_link, grasp_link, *(n for pair in exclusions for n in pair))
+    exclusions = tuple((str(a), str(b)) for a, b in cfg.self_collision_exclusions)
+    named_links = (cfg.base_link, cfg.flange_link, cfg.grasp_link, *(n for pair in exclusions for n in pair))
     problems += [Problem(source, "robot links", f"a link of {arm_path.name}", n) for n in named_links if n not in links]
-    if len(home) != len(arm_joints):
-        problems.append(Problem(source, "robot.home", f"{len(arm_joints)} angles, one per arm joint", str(list(home))))
+    if len(cfg.home) != len(cfg.arm_joints):
+        problems.append(Problem(source, "robot.home", f"{len(cfg.arm_joints)} angles, one per arm joint",
+                                str(list(cfg.home))))  # fmt: skip
     if problems:
         raise InputError(problems)
     tree = urdf_tree(arm_path)
     hand = HandSpec(
-        preshape=tuple(joints[n] for n in preshape), closing=tuple(joints[n] for n in closing),
-        passive=tuple(joints[n] for n in passive), links=below(tree, flange_link),
-        fingers=tuple((tree.child[n], *below(tree, tree.child[n])) for n in closing),
+        preshape=tuple(joints[n] for n in cfg.hand.preshape), closing=tuple(joints[n] for n in cfg.hand.closing),
+        passive=tuple(joints[n] for n in cfg.hand.passive), links=below(tree, cfg.flange_link),
+        fingers=tuple((tree.child[n], *below(tree, tree.child[n])) for n in cfg.hand.closing),
+        control=copy.deepcopy(cfg.hand.control),
     )  # fmt: skip
+    stow = tuple(float(v) for v in cfg.stow_offset)
     return RobotSpec(
-        name, arm_path, hand_path, tuple(joints[n] for n in arm_joints), tuple(tree.child[n] for n in arm_joints),
-        base_link, flange_link, grasp_link, hand, exclusions, home, (stow_offset[0], stow_offset[1], stow_offset[2]),
+        cfg.name, arm_path, hand_path, tuple(joints[n] for n in cfg.arm_joints),
+        tuple(tree.child[n] for n in cfg.arm_joints), cfg.base_link, cfg.flange_link, cfg.grasp_link, hand,
+        exclusions, tuple(float(v) for v in cfg.home), (stow[0], stow[1], stow[2]),
     )  # fmt: skip
 
 
@@ -165,10 +173,30 @@ def load_robot(name: str = DEFAULT_ROBOT) -> RobotSpec:
     return robot_spec(robot_config(name))
 
 
+def _urdfs(cfg: RobotConfig, source: str) -> tuple[Path, Path]:
+    """The arm and hand URDFs PyBullet loads: as named, or derived (:mod:`jointpnp_cli.robot.derived`) where the
+    config adds a grasp frame or names no hand URDF."""
+    arm = _path(cfg.urdf, source, "robot.urdf")
+    hand = _path(cfg.hand_urdf, source, "robot.hand_urdf") if cfg.hand_urdf else None
+    frame = cfg.grasp_frame if cfg.grasp_frame.parent else None
+    if hand is not None and frame is None:
+        return arm, hand
+    for field, link in (("robot.flange_link", cfg.flange_link), ("robot.grasp_frame.parent", cfg.grasp_frame.parent)):
+        if link and link not in urdf_links(arm):
+            raise InputError.single(source, field, f"a link of {arm.name}", link)
+    derived_arm, derived_hand = derive_urdfs(cfg.name, arm, frame, cfg.flange_link)
+    return derived_arm, hand or derived_hand
+
+
 def _path(value: str, source: str, field: str) -> Path:
-    path = Path(value) if Path(value).is_absolute() else PACKAGE_DIR / value
+    """A URDF path: absolute, ``pybullet_data/…`` (PyBullet's data folder) or relative to the package."""
+    if value.startswith(PYBULLET_DATA):
+        path = Path(pybullet_data.getDataPath()) / value.removeprefix(PYBULLET_DATA)
+    else:
+        path = Path(value) if Path(value).is_absolute() else PACKAGE_DIR / value
     if not path.is_file():
-        raise InputError.single(source, field, "a URDF file (absolute, or relative to the package)", str(path))
+        raise InputError.single(source, field, "a URDF file (absolute, pybullet_data/…, or relative to the package)",
+                                str(path))  # fmt: skip
     return path
 
 

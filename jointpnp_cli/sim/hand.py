@@ -33,30 +33,12 @@ import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
 from jointpnp_cli.config import PhysicsConfig
+from jointpnp_cli.config.schema.sim import HandControlConfig
 from jointpnp_cli.geometry import Pose, quat_from_euler, quat_to_matrix
 from jointpnp_cli.robot.spec import RobotSpec, link_frames, load_robot, root_inertial_origin
 from jointpnp_cli.scene.bullet import pybullet
 
 StepHook = Callable[[], None]
-
-
-@dataclass(frozen=True)
-class HandSettings:
-    """Actuation numbers (N·m, rad, rad/s, N) of the measured setting V4 (grasp-physics.md §3.2)."""
-
-    swivel_force: float = 5.0
-    close_target: float = 2.0  # rad, proximal target when closing (never reached on an object)
-    close_force: float = 2.0  # N·m per proximal joint
-    close_velocity: float = 2.0  # rad/s, proximal speed limit
-    open_target: float = 0.0  # rad: fingers flat in the palm plane
-    open_force: float = 2.0  # N·m
-    open_velocity: float = 1.0  # rad/s
-    relax_force: float = 0.1  # N·m per proximal while relaxing before opening
-    release_angle: float = 0.5  # rad: the first part of the opening, slowly, while the fingers leave the object
-    release_velocity: float = 0.3  # rad/s over ``release_angle`` (1 rad/s set a 3° tilted box rocking at 0.08 m/s)
-    distal_friction: float = 0.003  # N·m, the switched-off distal motor
-    distal_spring: float = 0.05  # N·m/rad, torsion spring pulling the distal back to 0
-    mount_force: float = 300.0  # N, the floating hand's fixed constraint
 
 
 @dataclass(frozen=True)
@@ -92,11 +74,11 @@ def link_index(client: Any, body: int, name: str) -> int:
 class HandController:
     """Actuates the hand joints of ``body`` (see the module docstring); angles in rad, torques in N·m."""
 
-    def __init__(self, client: Any, body: int, physics: PhysicsConfig, settings: HandSettings | None = None,
+    def __init__(self, client: Any, body: int, physics: PhysicsConfig, settings: HandControlConfig | None = None,
                  robot: RobotSpec | None = None):  # fmt: skip
         self.client, self.body, self.physics = client, body, physics
-        self.settings = settings or HandSettings()
         self.spec = hand = (robot or load_robot()).hand
+        self.settings = settings or hand.control
         joints, links = _joint_tables(client, body)
         self.preshape_joints = [joints[n] for n in hand.names("preshape")]
         self.proximal_joints = [joints[n] for n in hand.names("closing")]
@@ -125,10 +107,13 @@ class HandController:
             )
 
     def reset(self, preshape: float) -> None:
-        """Teleport the hand open (proximals and distals 0, swivels at ``preshape``) and set every motor."""
+        """Teleport the hand open (closing joints at ``open_target``, passive ones at 0, preshape joints at ``preshape``)
+        and set every motor."""
         for j in self.preshape_joints:
             self.client.resetJointState(self.body, j, float(preshape), 0.0)
-        for j in self.proximal_joints + self.distal_joints:
+        for j in self.proximal_joints:
+            self.client.resetJointState(self.body, j, self.settings.open_target, 0.0)
+        for j in self.distal_joints:
             self.client.resetJointState(self.body, j, 0.0, 0.0)
         self.set_preshape(preshape)
         self.open()
@@ -139,7 +124,7 @@ class HandController:
         self.preshape = float(np.clip(angle, *self.spec.preshape_range))
         for j in self.preshape_joints:
             self.client.setJointMotorControl2(
-                self.body, j, pybullet.POSITION_CONTROL, targetPosition=self.preshape, force=self.settings.swivel_force
+                self.body, j, pybullet.POSITION_CONTROL, targetPosition=self.preshape, force=self.settings.preshape_force
             )
 
     def _proximals(self, target: float, force: float, velocity: float) -> None:
@@ -175,8 +160,9 @@ class HandController:
         """Start a release: open every proximal by ``release_angle`` at ``release_velocity`` (the fingers let go of
         an object resting on its support without setting it rocking); returns the seconds it takes."""
         s = self.settings
+        opening = 1.0 if s.open_target >= s.close_target else -1.0  # the direction a closing joint opens in
         for j, state in zip(self.proximal_joints, self._joint_states(self.body, self.proximal_joints), strict=True):
-            target = max(s.open_target, state[0] - s.release_angle)
+            target = s.open_target - opening * max(opening * (s.open_target - state[0]) - s.release_angle, 0.0)
             self.client.setJointMotorControl2(
                 self.body, j, pybullet.POSITION_CONTROL, targetPosition=target, force=s.open_force,
                 maxVelocity=s.release_velocity,
@@ -194,12 +180,12 @@ class HandController:
         """Turn the distal motors off (a tiny velocity-motor force that acts as joint friction)."""
         for j in self.distal_joints:
             self.client.setJointMotorControl2(
-                self.body, j, pybullet.VELOCITY_CONTROL, targetVelocity=0.0, force=self.settings.distal_friction
+                self.body, j, pybullet.VELOCITY_CONTROL, targetVelocity=0.0, force=self.settings.passive_friction
             )
 
     def pre_step(self) -> None:
         """Apply the distal torsion springs −k·q for the next step (call before every ``stepSimulation``)."""
-        k = self.settings.distal_spring
+        k = self.settings.passive_spring
         forces = [-k * state[0] for state in self._joint_states(self.body, self.distal_joints)]
         self._motor_array(self.body, self.distal_joints, pybullet.TORQUE_CONTROL, forces=forces)
 
@@ -270,12 +256,12 @@ class FloatingHand:
     """
 
     def __init__(
-        self, client: Any, physics: PhysicsConfig, palm_pose: Pose | None = None, settings: HandSettings | None = None,
+        self, client: Any, physics: PhysicsConfig, palm_pose: Pose | None = None, settings: HandControlConfig | None = None,
         robot: RobotSpec | None = None,
     ):  # fmt: skip
         self.client, self.dt = client, physics.time_step
-        self.settings = settings or HandSettings()
         spec = robot or load_robot()
+        self.settings = settings or spec.hand.control
         palm = link_frames(spec.hand_urdf)[spec.grasp_link]  # in the hand's root (adapter = flange) frame
         self._rot_pa, self._t_pa = palm[:3, :3], palm[:3, 3]
         self._com = root_inertial_origin(spec.hand_urdf)

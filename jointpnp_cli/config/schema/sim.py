@@ -87,12 +87,46 @@ class SDFConfig:
 
 
 @dataclass
+class HandControlConfig:
+    """How :mod:`jointpnp_cli.sim.hand` drives the hand's joints by role; positions in rad (revolute) or m
+    (prismatic), forces in N·m or N, speeds per second. Defaults: the Reflex-like hand's measured friction-grasp
+    setting V4 (reference/grasp-physics.md §3.2). Closing moves a closing joint from ``open_target`` toward
+    ``close_target`` (either direction)."""
+
+    preshape_force: float = 5.0
+    close_target: float = 2.0  # closing joints' target when closing (never reached on an object)
+    close_force: float = 2.0  # per closing joint: the limit is what squeezes the object
+    close_velocity: float = 2.0
+    open_target: float = 0.0  # the open hand (Reflex: fingers flat in the palm plane)
+    open_force: float = 2.0
+    open_velocity: float = 1.0
+    relax_force: float = 0.1  # per closing joint while relaxing before opening
+    release_angle: float = 0.5  # the first part of the opening, slowly, while the fingers leave the object
+    release_velocity: float = 0.3  # over ``release_angle`` (1 rad/s set a 3° tilted box rocking at 0.08 m/s)
+    passive_friction: float = 0.003  # the switched-off motor of a passive joint
+    passive_spring: float = 0.05  # per unit of joint position: the spring pulling a passive joint back to 0
+    mount_force: float = 300.0  # N, the floating hand's fixed constraint
+
+
+@dataclass
 class HandJointsConfig:
-    """The hand's joints by role (names in the robot's URDF)."""
+    """The hand's joints by role (names in the robot's URDF) and how they are driven."""
 
     preshape: list[str] = field(default_factory=list)  # driven together by one angle; none for a parallel gripper
     closing: list[str] = field(default_factory=list)  # actuated: they close the hand
     passive: list[str] = field(default_factory=list)  # passive or coupled (springs, mimics)
+    control: HandControlConfig = field(default_factory=HandControlConfig)
+
+
+@dataclass
+class GraspFrameConfig:
+    """A grasp frame added to a URDF that lacks one (:mod:`jointpnp_cli.robot.derived`): link ``name`` fixed to
+    link ``parent`` at ``xyz`` (m) and ``rpy`` (rad, URDF convention)."""
+
+    name: str = "palm"
+    parent: str = ""  # empty: the URDF already has the grasp link
+    xyz: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
+    rpy: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
 
 
 @dataclass
@@ -101,8 +135,9 @@ class RobotConfig:
     limits, velocities and efforts come from the URDF. Paths are relative to the package or absolute."""
 
     name: str = MISSING
-    urdf: str = MISSING  # the arm with its hand
-    hand_urdf: str = MISSING  # the hand alone, rooted at its flange adapter (grasp data)
+    urdf: str = MISSING  # the arm with its hand ("pybullet_data/…": in PyBullet's data folder)
+    hand_urdf: str = ""  # the hand alone, rooted at its flange adapter (grasp data); empty: derived from urdf
+    grasp_frame: GraspFrameConfig = field(default_factory=GraspFrameConfig)  # added to urdf when it has a parent
     arm_joints: list[str] = MISSING  # base to flange
     base_link: str = MISSING
     flange_link: str = MISSING

@@ -1,0 +1,96 @@
+"""The second robot as data: the Franka Panda of PyBullet's data folder, its derived URDFs and kinematics."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pybullet
+import pytest
+import torch
+from pybullet_utils.bullet_client import BulletClient
+from scipy.spatial.transform import Rotation
+
+from jointpnp_cli.robot.kinematics import ArmKinematics
+from jointpnp_cli.robot.spec import RobotSpec, link_frames, load_robot, root_inertial_origin
+
+F64 = torch.float64
+
+
+@pytest.fixture(scope="module")
+def panda() -> RobotSpec:
+    return load_robot("panda")
+
+
+@pytest.fixture(scope="module")
+def kin(panda: RobotSpec) -> ArmKinematics:
+    return ArmKinematics(panda)
+
+
+@pytest.fixture(scope="module")
+def sim(panda: RobotSpec) -> Iterator[tuple[BulletClient, int, dict[str, int]]]:
+    c = BulletClient(connection_mode=pybullet.DIRECT)
+    body = c.loadURDF(str(panda.urdf), useFixedBase=True, flags=pybullet.URDF_USE_INERTIA_FROM_FILE)
+    links = {c.getJointInfo(body, j)[12].decode(): j for j in range(c.getNumJoints(body))}
+    yield c, body, links
+    c.disconnect()
+
+
+def test_spec_reads_the_panda_urdf(panda: RobotSpec) -> None:
+    assert panda.n_arm == 7 and panda.hand.n_preshape == 0 and panda.n_x == 14
+    assert panda.upper[3] == 0.0 and panda.lower[3] == pytest.approx(-3.1416) and panda.effort[6] == 12.0
+    assert [(j.lower, j.upper, j.effort) for j in panda.hand.closing] == [(0.0, 0.04, 20.0)] * 2
+    assert panda.hand.fingers == (("panda_leftfinger",), ("panda_rightfinger",))
+    assert {"panda_hand", "palm"} <= set(panda.hand.links)
+
+
+def test_palm_frame_follows_the_convention(panda: RobotSpec) -> None:
+    """Palm +x is the hand's approach (panda_hand z), +z the fingers' closing axis (panda_hand y), on the palm face."""
+    frames = link_frames(panda.urdf)
+    hand_to_palm = np.linalg.inv(frames["panda_hand"]) @ frames["palm"]
+    assert hand_to_palm[:3, 0] == pytest.approx([0, 0, 1], abs=1e-12)
+    assert hand_to_palm[:3, 2] == pytest.approx([0, 1, 0], abs=1e-12)
+    assert hand_to_palm[:3, 3] == pytest.approx([0, 0, 0.066], abs=1e-12)
+
+
+def test_derived_urdfs_are_complete(panda: RobotSpec) -> None:
+    for path in (panda.urdf, panda.hand_urdf):
+        meshes = [m.get("filename", "") for m in ET.parse(path).getroot().iter("mesh")]
+        assert meshes and all(Path(m).is_absolute() and Path(m).is_file() for m in meshes)
+    hand = ET.parse(panda.hand_urdf).getroot()
+    assert {str(link.get("name")) for link in hand.iter("link")} == {"panda_link8", *panda.hand.links}
+    # the massless flange carries the hand's mass (a PyBullet base of mass 0 would be static)
+    assert float(hand.find("link/inertial/mass").get("value")) == pytest.approx(0.81)  # type: ignore[union-attr]
+    assert root_inertial_origin(panda.hand_urdf)[2] == pytest.approx(0.04)
+
+
+def test_home_points_the_palm_down(kin: ArmKinematics) -> None:
+    palm = kin.fk(torch.tensor(kin.spec.home, dtype=F64))
+    assert palm[2, 0] < -0.95 and 0.3 < palm[0, 3] < 0.7 and palm[2, 3] > 0.2
+
+
+@pytest.mark.sim
+def test_fk_and_jacobian_match_pybullet(kin: ArmKinematics, sim: tuple[BulletClient, int, dict[str, int]]) -> None:
+    c, body, links = sim
+    q = kin.random_q(24, torch.Generator().manual_seed(4))
+    frames, jac = kin.fk_links(q), kin.jacobian(q).numpy()
+    movable = [j for j in range(c.getNumJoints(body)) if c.getJointInfo(body, j)[2] != pybullet.JOINT_FIXED]
+    worst_pos, worst_rot = 0.0, 0.0
+    for b in range(q.shape[0]):
+        full = [*q[b].tolist(), 0.04, 0.04]
+        for j, v in zip(movable, full, strict=True):
+            c.resetJointState(body, j, v)
+        for name in (*kin.spec.arm_links, kin.spec.flange_link, "panda_hand", "palm"):
+            pos, quat = c.getLinkState(body, links[name], computeForwardKinematics=True)[4:6]
+            T = frames[name][b].numpy()
+            worst_pos = max(worst_pos, float(np.linalg.norm(T[:3, 3] - pos)))
+            worst_rot = max(worst_rot, float(np.linalg.norm((Rotation.from_matrix(T[:3, :3]).inv()
+                                                              * Rotation.from_quat(quat)).as_rotvec())))  # fmt: skip
+        zeros = [0.0] * len(full)
+        lin, ang = c.calculateJacobian(body, links["palm"], [0, 0, 0], full, zeros, zeros)
+        assert np.asarray(lin)[:, :7] == pytest.approx(jac[b, :3], abs=1e-6)
+        assert np.asarray(ang)[:, :7] == pytest.approx(jac[b, 3:], abs=1e-6)
+    assert worst_pos < 1e-5 and worst_rot < 1e-5
+    assert torch.allclose(kin.fk(q), frames["palm"], rtol=0, atol=1e-12)
