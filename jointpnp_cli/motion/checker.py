@@ -3,7 +3,8 @@
 :class:`MotionChecker` owns its own PyBullet DIRECT client (never the simulator's) holding
 
 * the arm + hand URDF (the robot spec's, implicit cylinders), the hand's swivels at the plan's preshape and the
-  fingers open (closing joints at the hand's open target, passive ones at 0) — or, while an object is carried, closed onto it;
+  fingers open (closing joints at the hand's open target, passive ones at 0) — or, while an object is carried,
+  closed onto it;
 * the floor and the tables of the scene spec (known furniture) as boxes from the floor up to ``top_z``;
 * every sensed object as a convex hull of its cloud (built by :mod:`jointpnp_cli.motion.perceived_world`).
 

@@ -16,8 +16,8 @@ import numpy as np
 import pybullet_data
 
 from jointpnp_cli.config import RobotConfig
-from jointpnp_cli.config.schema.sim import HandControlConfig
 from jointpnp_cli.config.robots import DEFAULT_ROBOT, robot_config
+from jointpnp_cli.config.schema.sim import HandControlConfig
 from jointpnp_cli.errors import InputError, Problem
 from jointpnp_cli.geometry import make_transform, quat_from_euler
 from jointpnp_cli.robot.derived import derive_urdfs

@@ -107,8 +107,8 @@ class HandController:
             )
 
     def reset(self, preshape: float) -> None:
-        """Teleport the hand open (closing joints at ``open_target``, passive ones at 0, preshape joints at ``preshape``)
-        and set every motor."""
+        """Teleport the hand open (closing joints at ``open_target``, passive ones at 0, preshape joints at
+        ``preshape``) and set every motor."""
         for j in self.preshape_joints:
             self.client.resetJointState(self.body, j, float(preshape), 0.0)
         for j in self.proximal_joints:
@@ -124,8 +124,9 @@ class HandController:
         self.preshape = float(np.clip(angle, *self.spec.preshape_range))
         for j in self.preshape_joints:
             self.client.setJointMotorControl2(
-                self.body, j, pybullet.POSITION_CONTROL, targetPosition=self.preshape, force=self.settings.preshape_force
-            )
+                self.body, j, pybullet.POSITION_CONTROL, targetPosition=self.preshape,
+                force=self.settings.preshape_force,
+            )  # fmt: skip
 
     def _proximals(self, target: float, force: float, velocity: float) -> None:
         for j in self.proximal_joints:
@@ -256,8 +257,8 @@ class FloatingHand:
     """
 
     def __init__(
-        self, client: Any, physics: PhysicsConfig, palm_pose: Pose | None = None, settings: HandControlConfig | None = None,
-        robot: RobotSpec | None = None,
+        self, client: Any, physics: PhysicsConfig, palm_pose: Pose | None = None,
+        settings: HandControlConfig | None = None, robot: RobotSpec | None = None,
     ):  # fmt: skip
         self.client, self.dt = client, physics.time_step
         spec = robot or load_robot()
