@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from jointpnp_cli.config.schema.sim import GraspFrameConfig
-from jointpnp_cli.geometry import euler_from_quat, make_transform, matrix_to_quat, quat_from_euler
+from jointpnp_cli.geometry import make_transform, quat_from_euler
 
 DERIVED_DIR = Path(__file__).resolve().parents[1] / "assets" / "derived"
 
@@ -91,25 +91,44 @@ def _mass(link: ET.Element) -> float:
 
 
 def _carry_mass_up(hand: ET.Element, root: str) -> None:
+    """Move the inertial of the root's first massive fixed child into a massless root (position and inertia tensor
+    in the root frame; no rotation, as PyBullet's base frame is the root's inertial frame)."""
     links = {str(link.get("name")): link for link in hand.iter("link")}
     if _mass(links[root]) > 0:
         return
     for j in hand.iter("joint"):
         child = links[_end(j, "child")]
-        if _end(j, "parent") == root and j.get("type") == "fixed" and _mass(child) > 0:
-            inertial = child.find("inertial")
-            assert inertial is not None
-            pose = _pose(j.find("origin")) @ _pose(inertial.find("origin"))
-            moved = copy.deepcopy(inertial)
-            for old in moved.findall("origin"):
-                moved.remove(old)
-            moved.insert(0, _origin(pose[:3, 3], euler_from_quat(matrix_to_quat(pose[:3, :3]))))
-            old_root = links[root].find("inertial")
-            if old_root is not None:
-                links[root].remove(old_root)
-            links[root].insert(0, moved)
-            _massless(inertial)
-            return
+        inertial = child.find("inertial")
+        if _end(j, "parent") != root or j.get("type") != "fixed" or inertial is None or _mass(child) <= 0:
+            continue
+        pose = _pose(j.find("origin")) @ _pose(inertial.find("origin"))
+        moved = ET.Element("inertial")
+        moved.append(_origin(pose[:3, 3], [0.0, 0.0, 0.0]))
+        moved.append(copy.deepcopy(inertial.find("mass")))  # type: ignore[arg-type]
+        moved.append(_inertia(pose[:3, :3] @ _tensor(inertial.find("inertia")) @ pose[:3, :3].T))
+        old = links[root].find("inertial")
+        if old is not None:
+            links[root].remove(old)
+        links[root].insert(0, moved)
+        _massless(inertial)
+        return
+
+
+_INERTIA_KEYS = (("ixx", 0, 0), ("ixy", 0, 1), ("ixz", 0, 2), ("iyy", 1, 1), ("iyz", 1, 2), ("izz", 2, 2))
+
+
+def _tensor(node: ET.Element | None) -> np.ndarray:
+    out = np.zeros((3, 3))
+    for key, r, c in _INERTIA_KEYS:
+        out[r, c] = out[c, r] = float((node.get(key, "0") if node is not None else "0"))
+    return out
+
+
+def _inertia(tensor: np.ndarray) -> ET.Element:
+    """The tensor's URDF element, rounding-level products of inertia zeroed: Bullet diagonalises a tensor with any
+    non-zero product, and for an isotropic one the principal frame it picks is arbitrary (45° off, measured)."""
+    tensor = np.where(np.abs(tensor) < 1e-12 * np.abs(tensor).max(initial=0.0), 0.0, tensor)
+    return ET.Element("inertia", {key: repr(float(tensor[r, c])) for key, r, c in _INERTIA_KEYS})
 
 
 def _massless(inertial: ET.Element) -> None:

@@ -144,7 +144,7 @@ class HandController:
         """Hold the proximals where they are with only ``relax_force``: the squeeze goes, the fingers stay. The first
         half of a gentle release — opening straight from a 2 N·m squeeze lets the contacts' stored penetration
         push the object (measured: flung at 1 m/s, then fallen over)."""
-        angles = [state[0] for state in self._joint_states(self.body, self.proximal_joints)]
+        angles = self._angles(self.proximal_joints)
         for j, angle in zip(self.proximal_joints, angles, strict=True):
             self.client.setJointMotorControl2(
                 self.body, j, pybullet.POSITION_CONTROL, targetPosition=angle, force=self.settings.relax_force
@@ -162,8 +162,8 @@ class HandController:
         an object resting on its support without setting it rocking); returns the seconds it takes."""
         s = self.settings
         opening = 1.0 if s.open_target >= s.close_target else -1.0  # the direction a closing joint opens in
-        for j, state in zip(self.proximal_joints, self._joint_states(self.body, self.proximal_joints), strict=True):
-            target = s.open_target - opening * max(opening * (s.open_target - state[0]) - s.release_angle, 0.0)
+        for j, angle in zip(self.proximal_joints, self._angles(self.proximal_joints), strict=True):
+            target = s.open_target - opening * max(opening * (s.open_target - angle) - s.release_angle, 0.0)
             self.client.setJointMotorControl2(
                 self.body, j, pybullet.POSITION_CONTROL, targetPosition=target, force=s.open_force,
                 maxVelocity=s.release_velocity,
@@ -173,7 +173,7 @@ class HandController:
 
     def opening_time(self) -> float:
         """Seconds the proximals need from where they are to ``open_target`` at ``open_velocity`` (+ 0.2 s)."""
-        angles = [state[0] for state in self._joint_states(self.body, self.proximal_joints)]
+        angles = self._angles(self.proximal_joints)
         s = self.settings
         return max(abs(a - s.open_target) for a in angles) / s.open_velocity + 0.2
 
@@ -186,14 +186,20 @@ class HandController:
 
     def pre_step(self) -> None:
         """Apply the distal torsion springs −k·q for the next step (call before every ``stepSimulation``)."""
+        if not self.distal_joints:
+            return
         k = self.settings.passive_spring
-        forces = [-k * state[0] for state in self._joint_states(self.body, self.distal_joints)]
+        forces = [-k * angle for angle in self._angles(self.distal_joints)]
         self._motor_array(self.body, self.distal_joints, pybullet.TORQUE_CONTROL, forces=forces)
 
     def joint_positions(self) -> dict[str, np.ndarray]:
         """Current angles (rad): ``preshape`` (2,), ``proximal`` (3,), ``distal`` (3,) (fingers 1, 2, thumb)."""
         groups = {"preshape": self.preshape_joints, "proximal": self.proximal_joints, "distal": self.distal_joints}
-        return {k: np.array([s[0] for s in self.client.getJointStates(self.body, js)]) for k, js in groups.items()}
+        return {k: np.array(self._angles(js)) for k, js in groups.items()}
+
+    def _angles(self, joints: list[int]) -> list[float]:
+        """Positions of ``joints`` now (PyBullet answers None for an empty list)."""
+        return [state[0] for state in self._joint_states(self.body, joints)] if joints else []
 
     def finger_contacts(self, other: int) -> tuple[str, ...]:
         """Names of the finger links (proximal and distal) now touching body ``other``, sorted.
@@ -271,6 +277,9 @@ class FloatingHand:
         base = pos[0] + quat_to_matrix(quat[0]) @ self._com
         flags = pybullet.URDF_USE_INERTIA_FROM_FILE
         self.body = int(client.loadURDF(str(spec.hand_urdf), base.tolist(), quat[0].tolist(), flags=flags))
+        inertial = client.getDynamicsInfo(self.body, -1)[4]
+        if abs(abs(inertial[3]) - 1.0) > 1e-9:  # Bullet rotated the base frame to the root's principal axes
+            raise ValueError(f"{spec.hand_urdf}: the root link's inertia must be diagonal in its frame")
         self.constraint = int(
             client.createConstraint(
                 self.body, -1, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0], (-self._com).tolist(), pos[0].tolist(),

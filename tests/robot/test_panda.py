@@ -94,3 +94,33 @@ def test_fk_and_jacobian_match_pybullet(kin: ArmKinematics, sim: tuple[BulletCli
         assert np.asarray(ang)[:, :7] == pytest.approx(jac[b, 3:], abs=1e-6)
     assert worst_pos < 1e-5 and worst_rot < 1e-5
     assert torch.allclose(kin.fk(q), frames["palm"], rtol=0, atol=1e-12)
+
+
+@pytest.mark.sim
+def test_a_scripted_panda_grasp_holds_through_lift_and_transfer(panda: RobotSpec) -> None:
+    """The floating Panda hand closes its prismatic fingers on the sugar box (force-limited, friction only), lifts
+    it and swings it 1.5 rad about the base axis in 3 s (a fast transfer); the box stays held and upright."""
+    from jointpnp_cli.sim.hand import FloatingHand, min_jerk
+    from tests.sim.test_hand import grasp_and_lift, one_object_world, top_palm
+
+    world = one_object_world("ycb/sugar_box")
+    try:
+        hand = FloatingHand(world.client, world.cfg.sim.physics, robot=panda)
+        body, top = world.body_ids["object"], world.client.getAABB(world.body_ids["object"])[1][2]
+        palm = top_palm(top, gap=0.015, closing_axis=(0, 1, 0))  # across the box's 4 cm side
+        hand.reset_palm(palm)
+        assert Rotation.from_quat(hand.palm_pose().quat).as_matrix()[:, 2] == pytest.approx([0, 1, 0], abs=1e-6)
+        assert grasp_and_lift(world, hand, palm) > 0.12
+        width = hand.controller.joint_positions()["proximal"]
+        assert width == pytest.approx([0.02, 0.02], abs=0.002)  # stopped by the box's faces, not the target
+        before = Rotation.from_quat(world.object_pose("object").quat)
+        start, n = hand.target_palm(), hand.seconds(3.0)
+        turns = Rotation.from_euler("z", 1.5 * min_jerk(np.arange(1, n + 1) / n)[:, None])
+        hand.follow(turns.apply(start.position), (turns * Rotation.from_quat(start.quat)).as_quat())
+        hand.step(hand.seconds(0.5))
+        after = Rotation.from_quat(world.object_pose("object").quat)
+        in_hand = (turns[-1] * before).inv() * after
+        assert hand.controller.holds(body) and world.object_pose("object").position[2] > 0.2
+        assert np.degrees(in_hand.magnitude()) < 5.0
+    finally:
+        world.close()
