@@ -15,6 +15,7 @@ hand:
   preshape: [preshape_1, preshape_2]  # fingers 1 and 2 swivel together: 0 parallel (power), pi/2 facing (pinch)
   closing: [proximal_1, proximal_2, proximal_3]
   passive: [distal_1, distal_2, distal_3]  # weak springs in the sim
+  geometry: reflex  # the planner's hand model of jointpnp_cli/robot/hand_geometry.py (swivel fingers)
 # links 5 and 7: their cylinders overlap at |J6| > 2.0 rad, while the real arm bends J6 to its 120 degree limit
 self_collision_exclusions: [[iiwa_link_5, iiwa_link_7]]
 home: [0.0, 0.35, 0.0, -1.4, 0.0, 1.1, 0.0]  # palm about 17 degrees off straight down

@@ -128,7 +128,8 @@ def rank_grasps(
     """:class:`GraspSamples` of arm configurations ``q (G, 7)`` and ``preshape (G,)``, lowest grasp cost first."""
     with torch.no_grad():
         palm_obj = invert_transform(scene.object_pose) @ kin.fk(q) if len(q) else q.new_zeros(0, 4, 4)
-        vec = grasp_vector(palm_obj, preshape) if len(q) else q.new_zeros(0, 7)
+        n_pre = kin.spec.hand.n_preshape
+        vec = grasp_vector(palm_obj, preshape, n_pre) if len(q) else q.new_zeros(0, 6 + n_pre)
         cost = scorer.cost(vec) if len(q) else q.new_zeros(0)
     order = torch.argsort(cost)
     modes = torch.full((len(q),), mode, dtype=torch.long, device=q.device)

@@ -29,7 +29,7 @@ from jointpnp_cli.planning.plan_scene import build_plan_scene
 from jointpnp_cli.planning.problem import grasp_vector
 from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.planning.result import PickPlacePlan
-from jointpnp_cli.robot.hand_geometry import make_hand_geometry
+from jointpnp_cli.robot.hand_model import robot_hand_geometry
 from jointpnp_cli.robot.kinematics import arm_kinematics
 from jointpnp_cli.robot.spec import robot_spec
 
@@ -72,9 +72,10 @@ def plan_observed(
                                  cfg.grasp.model.w_prior, device)  # fmt: skip
     times["grasp_model"] = time.perf_counter() - start
     pl = cfg.planning
-    hand = make_hand_geometry(pl.palm_spacing, pl.shell_spacing, pl.finger_spacing, device=device, dtype=torch.float64)
+    spec = robot_spec(cfg.robot)
+    hand = robot_hand_geometry(spec, pl.palm_spacing, pl.shell_spacing, pl.finger_spacing, device, torch.float64)
     gen = torch.Generator().manual_seed(seed + pl.seed_offset)
-    ctx = PlanContext(pscene, scorer, arm_kinematics(robot_spec(cfg.robot), str(device)), hand, cfg, device, gen)
+    ctx = PlanContext(pscene, scorer, arm_kinematics(spec, str(device)), hand, cfg, device, gen)
     result = run(ctx)
     times |= {"init": result.init_time_s, "solve": result.solve_time_s}
     times["plan"] = sum(times[k] for k in ("sdf", "grasp_model", "init", "solve"))
@@ -102,10 +103,11 @@ def to_plan(
     if res.x is None or res.report is None:
         return PickPlacePlan(**base)
     x = torch.as_tensor(res.x[None], dtype=torch.float64, device=ctx.device)
+    n, n_pre = ctx.kin.n, ctx.kin.spec.hand.n_preshape
     with torch.no_grad():
-        palms = ctx.kin.fk(torch.cat([x[:, 7:14], x[:, :7]]))
+        palms = ctx.kin.fk(torch.cat([x[:, n : 2 * n], x[:, :n]]))
         palm_obj = invert_transform(ctx.scene.object_pose) @ palms[:1]
-        g = grasp_vector(palm_obj, x[:, 14])
+        g = grasp_vector(palm_obj, x[:, 2 * n] if n_pre else x.new_zeros(1), n_pre)
         obj = palms[1:] @ invert_transform(palm_obj)
         log_f = float(ctx.scorer.log_success(g)[0])
     from jointpnp_cli.planning.costs import task_cost
@@ -116,7 +118,8 @@ def to_plan(
         return t[0].cpu().numpy()
 
     return PickPlacePlan(
-        **base, q_grasp=res.x[7:14].copy(), q_place=res.x[:7].copy(), preshape=float(res.x[14]),
+        **base, q_grasp=res.x[n : 2 * n].copy(), q_place=res.x[:n].copy(),
+        preshape=float(res.x[2 * n]) if n_pre else 0.0,
         palm_grasp=a(palms[:1]), palm_place=a(palms[1:]), palm_in_object=a(palm_obj), grasp=a(g),
         object_place=a(obj), grasp_probability=float(np.exp(log_f)),
         placement_likelihood=float(np.exp(-ctx.scene.task.alpha * h)), task_cost=h, costs=res.report.costs,

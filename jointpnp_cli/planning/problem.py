@@ -134,9 +134,16 @@ class PlanScene:
 # ----------------------------------------------------------------------------- frames and the grasp vector
 
 
-def grasp_vector(palm_in_object: Tensor, preshape: Tensor) -> Tensor:
-    """The model's 7-D grasps ``(B, 7)`` [x, y, z, roll, pitch, yaw, preshape] from ``(B, 4, 4)`` and ``(B,)``."""
-    return torch.cat([palm_in_object[:, :3, 3], matrix_to_euler_t(palm_in_object[:, :3, :3]), preshape[:, None]], -1)
+def grasp_vector(palm_in_object: Tensor, preshape: Tensor, n_preshape: int = 1) -> Tensor:
+    """The model's grasps ``(B, 6 + n_preshape)`` [x, y, z, roll, pitch, yaw (, preshape)] from ``(B, 4, 4)`` and
+    ``(B,)``: a hand without a preshape (``n_preshape`` 0) has 6-D grasps."""
+    pose = [palm_in_object[:, :3, 3], matrix_to_euler_t(palm_in_object[:, :3, :3])]
+    return torch.cat([*pose, preshape[:, None]] if n_preshape else pose, -1)
+
+
+def grasp_columns(q_grasp: Tensor, preshape: Tensor, n_preshape: int) -> Tensor:
+    """Decision-vector rows ``[q_grasp | preshape]`` ``(G, dof + n_preshape)`` of ``(G, dof)`` and ``(G,)``."""
+    return torch.cat([q_grasp, preshape[:, None]], 1) if n_preshape else q_grasp
 
 
 def object_at_place(palm_place: Tensor, palm_grasp: Tensor, object_pose: Tensor) -> Tensor:
@@ -173,12 +180,14 @@ class PickPlaceProblem:
         release: ReleasePath | None = None,
     ) -> None:
         if stage is Stage.PLACE and fixed_grasp is None:
-            raise ValueError("the place stage needs fixed_grasp = (q_grasp (7,), preshape)")
+            raise ValueError("the place stage needs fixed_grasp = (q_grasp (dof,), preshape)")
         self.scene, self.grasp, self.kin, self.hand, self.cfg, self.stage = scene, grasp, kin, hand, cfg, stage
         self.dtype, self.device = scene.object_pose.dtype, scene.object_pose.device
+        n_pre = kin.spec.hand.n_preshape
         self._fixed = (
-            None if fixed_grasp is None else scene.object_pose.new_tensor(np.r_[fixed_grasp[0], fixed_grasp[1]])
-        )
+            None if fixed_grasp is None
+            else scene.object_pose.new_tensor(np.r_[fixed_grasp[0], [fixed_grasp[1]] * n_pre])
+        )  # fmt: skip
         self._place_bounds = place_bounds
         self.release = release or ReleasePath.of(MotionConfig(), cfg)
         self._offsets = self._point_offsets()
@@ -193,8 +202,8 @@ class PickPlaceProblem:
         arm = (np.asarray(robot.lower) + m, np.asarray(robot.upper) - m)
         if self.stage is Stage.PLACE:
             return self._place_bounds or arm
-        preshape = robot.hand.preshape_range
-        lo, hi = np.r_[arm[0], preshape[0]], np.r_[arm[1], preshape[1]]
+        preshape = [robot.hand.preshape_range] * robot.hand.n_preshape
+        lo, hi = np.r_[arm[0], [p[0] for p in preshape]], np.r_[arm[1], [p[1] for p in preshape]]
         return (lo, hi) if self.stage is Stage.GRASP else (np.r_[arm[0], lo], np.r_[arm[1], hi])
 
     def full(self, x: np.ndarray) -> np.ndarray:
@@ -210,12 +219,16 @@ class PickPlaceProblem:
         """(q_place or None, q_grasp, preshape) of a batch ``x (B, n)``."""
         n = self.kin.n
         if self.stage is Stage.JOINT:
-            return x[:, :n], x[:, n : 2 * n], x[:, 2 * n]
+            return x[:, :n], x[:, n : 2 * n], self._preshape(x, 2 * n)
         if self.stage is Stage.GRASP:
-            return None, x[:, :n], x[:, n]
+            return None, x[:, :n], self._preshape(x, n)
         assert self._fixed is not None
         fixed = self._fixed.to(x).expand(x.shape[0], -1)
-        return x, fixed[:, :n], fixed[:, n]
+        return x, fixed[:, :n], self._preshape(fixed, n)
+
+    def _preshape(self, x: Tensor, column: int) -> Tensor:
+        """The preshape ``(B,)`` in ``column`` of ``x``, or zeros for a hand without one."""
+        return x[:, column] if self.kin.spec.hand.n_preshape else x.new_zeros(x.shape[0])
 
     def state(self, x: Tensor) -> _State:
         """Kinematics of ``x (B, n)``, cached for the last batch (the solver asks for costs, then constraints, of
@@ -240,7 +253,7 @@ class PickPlaceProblem:
     def cost_terms(self, x: Tensor) -> Terms:
         st, cfg, out = self.state(x), self.cfg, {}
         if self.stage is not Stage.PLACE and cfg.w_grasp > 0:
-            g = grasp_vector(st.palm_in_object, st.preshape)
+            g = grasp_vector(st.palm_in_object, st.preshape, self.kin.spec.hand.n_preshape)
             out["grasp_success"] = -cfg.w_grasp * self.grasp.log_success(g)
             out["grasp_prior"] = -cfg.w_grasp * self.grasp.w_prior * self.grasp.faded_log_prior(g)
         if st.object_place is not None and cfg.w_place > 0:

@@ -31,6 +31,9 @@ def derive_urdfs(name: str, source: Path, grasp: GraspFrameConfig | None, flange
     """(arm + hand URDF with the grasp frame (None: none added), hand-alone URDF) derived from ``source``."""
     robot = ET.parse(source).getroot()
     _absolute_meshes(robot, source.parent)
+    for collision in robot.iter("collision"):  # a <material> there is not URDF (pytorch-kinematics warns)
+        for material in collision.findall("material"):
+            collision.remove(material)
     if grasp is not None:
         _add_frame(robot, grasp)
     return _write(f"{name}", robot), _write(f"{name}_hand", hand_subtree(robot, flange_link))
@@ -120,7 +123,7 @@ _INERTIA_KEYS = (("ixx", 0, 0), ("ixy", 0, 1), ("ixz", 0, 2), ("iyy", 1, 1), ("i
 def _tensor(node: ET.Element | None) -> np.ndarray:
     out = np.zeros((3, 3))
     for key, r, c in _INERTIA_KEYS:
-        out[r, c] = out[c, r] = float((node.get(key, "0") if node is not None else "0"))
+        out[r, c] = out[c, r] = float(node.get(key, "0") if node is not None else "0")
     return out
 
 

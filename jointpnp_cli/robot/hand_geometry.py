@@ -59,6 +59,8 @@ class HandGeometry:
     sphere_radii: torch.Tensor
     sphere_names: tuple[str, ...]
     sweep: tuple[float, float]
+    shoulder: tuple[float, float, float] = robot.SHOULDER  # world (m): the wrist centre (last sphere) stays …
+    wrist_span: tuple[float, float] = robot.WRIST_SPAN  # … within this distance range of it (m)
 
     @property
     def n_palm(self) -> int:
@@ -70,9 +72,13 @@ class HandGeometry:
         return int(self.rest.shape[1])
 
     @property
+    def n_fingers(self) -> int:
+        return int(self.rest.shape[0])
+
+    @property
     def n_points(self) -> int:
-        """Points of :func:`hand_points` (palm + 3 fingers)."""
-        return self.n_palm + 3 * self.n_finger
+        """Points of :func:`hand_points` (palm + every finger)."""
+        return self.n_palm + self.n_fingers * self.n_finger
 
 
 # ----------------------------------------------------------------------------- construction (numpy)
@@ -202,19 +208,19 @@ def _preshape_tensor(preshape: torch.Tensor | float, geom: HandGeometry) -> torc
 
 
 def _swivel_rotations(phi: torch.Tensor, axes: torch.Tensor) -> torch.Tensor:
-    """Rodrigues rotations ``(..., 3, 3, 3)``: per finger about ``axes[k]`` by ``phi`` (``(...)``)."""
+    """Rodrigues rotations ``(..., K, 3, 3)``: per finger about ``axes[k]`` by ``phi`` (``(...)``)."""
     zero = torch.zeros_like(axes[:, 0])
     ax, ay, az = axes.unbind(-1)
-    k = torch.stack([zero, -az, ay, az, zero, -ax, -ay, ax, zero], -1).view(3, 3, 3)
+    k = torch.stack([zero, -az, ay, az, zero, -ax, -ay, ax, zero], -1).view(-1, 3, 3)
     s, c = phi.sin()[..., None, None, None], phi.cos()[..., None, None, None]
     eye = torch.eye(3, dtype=axes.dtype, device=axes.device)
     return eye + s * k + (1 - c) * (k @ k)
 
 
 def finger_points(preshape: torch.Tensor | float, geom: HandGeometry | None = None) -> torch.Tensor:
-    """The three fingers' sweep points ``(..., 3·Ns, 3)`` (palm frame) for preshape ``(...)`` (rad).
+    """The fingers' sweep points ``(..., K·Ns, 3)`` (palm frame) for preshape ``(...)`` (rad).
 
-    Order: finger 1, finger 2, thumb. Differentiable in ``preshape``.
+    Order: finger 1, finger 2, thumb (the Reflex), or the closing joints' order. Differentiable in ``preshape``.
     """
     geom = geom or default_hand_geometry()
     phi = _preshape_tensor(preshape, geom)
@@ -226,11 +232,11 @@ def finger_points(preshape: torch.Tensor | float, geom: HandGeometry | None = No
 def finger_points_and_derivative(
     preshape: torch.Tensor | float, geom: HandGeometry | None = None
 ) -> tuple[torch.Tensor, torch.Tensor]:
-    """Finger points ``(..., 3·Ns, 3)`` and their analytic derivative ∂p/∂φ (same shape, m/rad)."""
+    """Finger points ``(..., K·Ns, 3)`` and their analytic derivative ∂p/∂φ (same shape, m/rad)."""
     geom = geom or default_hand_geometry()
     pts = finger_points(preshape, geom)
     lead = pts.shape[:-2]
-    per = pts.reshape(*lead, 3, -1, 3)
+    per = pts.reshape(*lead, geom.n_fingers, -1, 3)
     axes = geom.axes[:, None, :].expand_as(per)
     deriv = torch.linalg.cross(axes, per - geom.pivots[:, None, :], dim=-1)
     return pts, deriv.reshape(pts.shape)
@@ -248,7 +254,7 @@ def hand_labels(geom: HandGeometry | None = None) -> torch.Tensor:
     """``(N,)`` label per :func:`hand_points` point: ``PALM``, ``FINGER_1``, ``FINGER_2``, ``THUMB``."""
     geom = geom or default_hand_geometry()
     parts = [torch.full((geom.n_palm,), PALM)]
-    parts += [torch.full((geom.n_finger,), label) for label in (FINGER_1, FINGER_2, THUMB)]
+    parts += [torch.full((geom.n_finger,), label) for label in (FINGER_1, FINGER_2, THUMB)[: geom.n_fingers]]
     return torch.cat(parts).to(geom.palm.device)
 
 
@@ -305,8 +311,8 @@ def grasp_cloud(
 
 
 def wrist_span_violation(palm: torch.Tensor, geom: HandGeometry) -> torch.Tensor:
-    """``(N, 2)`` (m), ≤ 0 where the wrist centre (joint 6, the last wrist sphere) of palm poses ``(N, 4, 4)``
-    lies within ``robot.WRIST_SPAN`` of the shoulder: a necessary condition for IK, differentiable."""
+    """``(N, 2)`` (m), ≤ 0 where the wrist centre (the last wrist sphere) of palm poses ``(N, 4, 4)`` lies within
+    ``geom.wrist_span`` of ``geom.shoulder``: a necessary condition for IK, differentiable."""
     wrist = transform_points_t(palm, geom.sphere_centres[-1:].to(palm))[:, 0]
-    d = (wrist - palm.new_tensor(robot.SHOULDER)).norm(dim=-1)
-    return torch.stack([robot.WRIST_SPAN[0] - d, d - robot.WRIST_SPAN[1]], dim=-1)
+    d = (wrist - palm.new_tensor(geom.shoulder)).norm(dim=-1)
+    return torch.stack([geom.wrist_span[0] - d, d - geom.wrist_span[1]], dim=-1)

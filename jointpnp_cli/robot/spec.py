@@ -23,6 +23,7 @@ from jointpnp_cli.geometry import make_transform, quat_from_euler
 from jointpnp_cli.robot.derived import derive_urdfs
 
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
+HAND_GEOMETRIES = ("urdf", "reflex")  # robot.hand.geometry: see robot/hand_model.py
 PYBULLET_DATA = "pybullet_data/"  # a URDF path with this prefix lies in PyBullet's data folder
 
 
@@ -49,6 +50,7 @@ class HandSpec:
     links: tuple[str, ...]
     fingers: tuple[tuple[str, ...], ...]
     control: HandControlConfig
+    geometry: str = "urdf"
 
     @property
     def joints(self) -> tuple[str, ...]:
@@ -151,6 +153,8 @@ def _spec(cfg: RobotConfig) -> RobotSpec:
     if len(cfg.home) != len(cfg.arm_joints):
         problems.append(Problem(source, "robot.home", f"{len(cfg.arm_joints)} angles, one per arm joint",
                                 str(list(cfg.home))))  # fmt: skip
+    if cfg.hand.geometry not in HAND_GEOMETRIES:
+        problems.append(Problem(source, "robot.hand.geometry", " or ".join(HAND_GEOMETRIES), cfg.hand.geometry))
     if problems:
         raise InputError(problems)
     tree = urdf_tree(arm_path)
@@ -158,7 +162,7 @@ def _spec(cfg: RobotConfig) -> RobotSpec:
         preshape=tuple(joints[n] for n in cfg.hand.preshape), closing=tuple(joints[n] for n in cfg.hand.closing),
         passive=tuple(joints[n] for n in cfg.hand.passive), links=below(tree, cfg.flange_link),
         fingers=tuple((tree.child[n], *below(tree, tree.child[n])) for n in cfg.hand.closing),
-        control=copy.deepcopy(cfg.hand.control),
+        control=copy.deepcopy(cfg.hand.control), geometry=cfg.hand.geometry,
     )  # fmt: skip
     stow = tuple(float(v) for v in cfg.stow_offset)
     return RobotSpec(
@@ -213,6 +217,17 @@ def urdf_joints(path: Path) -> dict[str, Joint]:
                                                         ("effort", "inf"))}  # fmt: skip
         name = str(j.get("name"))
         out[name] = Joint(name, **value)
+    return out
+
+
+def urdf_motions(path: Path) -> dict[str, tuple[str, np.ndarray]]:
+    """Every movable joint's type (``revolute``, ``continuous``, ``prismatic``) and unit axis in its frame."""
+    out = {}
+    for j in ET.parse(path).getroot().iter("joint"):
+        if j.get("type") in ("revolute", "continuous", "prismatic"):
+            axis = j.find("axis")
+            v = np.array(_floats(axis.get("xyz", "1 0 0") if axis is not None else "1 0 0"))
+            out[str(j.get("name"))] = (str(j.get("type")), v / np.linalg.norm(v))
     return out
 
 

@@ -124,3 +124,77 @@ def test_a_scripted_panda_grasp_holds_through_lift_and_transfer(panda: RobotSpec
         assert np.degrees(in_hand.magnitude()) < 5.0
     finally:
         world.close()
+
+
+@pytest.mark.sim
+def test_hand_geometry_from_the_collision_shapes(panda: RobotSpec) -> None:
+    """The planner's Panda hand: palm points on the hand body's hull, finger sweeps from open to closed, wrist
+    spheres covering the last two links; every point is within a few mm of PyBullet's collision shapes."""
+    from jointpnp_cli.robot.hand_model import robot_hand_geometry
+
+    geom = robot_hand_geometry(panda, 0.03, 0.04, 0.02, dtype=F64)
+    assert geom.n_fingers == 2 and torch.all(geom.axes == 0)  # parallel gripper: nothing moves with a preshape
+    fingers = geom.rest.reshape(-1, 3)
+    # the sweep spans the opening: finger pads from ±(0.04 + 0.026) m (open) to the centre (closed), along palm z
+    assert fingers[:, 2].max() == pytest.approx(0.066, abs=0.003) and fingers[:, 2].abs().min() < 0.003
+    assert geom.palm[:, 0].max() <= 1e-4 and fingers[:, 0].max() == pytest.approx(0.046, abs=0.003)
+    c = BulletClient(connection_mode=pybullet.DIRECT)  # not stepped: nothing moves
+    try:
+        body = c.loadURDF(str(panda.hand_urdf), [0, 0, 1], flags=pybullet.URDF_USE_INERTIA_FROM_FILE)
+        links = {c.getJointInfo(body, j)[12].decode(): j for j in range(c.getNumJoints(body))}
+        pos, quat = c.getLinkState(body, links["palm"], computeForwardKinematics=True)[4:6]
+        rot = Rotation.from_quat(quat).as_matrix()
+        probe = c.createMultiBody(
+            0.1, c.createCollisionShape(pybullet.GEOM_SPHERE, radius=1e-3), basePosition=[0, 0, 3]
+        )
+        gaps = []
+        for p in geom.palm.numpy():
+            c.resetBasePositionAndOrientation(probe, (rot @ p + np.asarray(pos)).tolist(), [0, 0, 0, 1])
+            gaps.append(min((x[8] for x in c.getClosestPoints(body, probe, 0.05)), default=1.0))
+        assert max(abs(g) for g in gaps) < 0.004  # on the hull (the probe's radius and Bullet's margin aside)
+    finally:
+        c.disconnect()
+    assert geom.sphere_radii.min() > 0.05 and geom.wrist_span[1] == pytest.approx(0.85, abs=0.05)
+
+
+def test_the_reflex_keeps_its_own_hand_model() -> None:
+    from jointpnp_cli.robot.hand_geometry import make_hand_geometry
+    from jointpnp_cli.robot.hand_model import robot_hand_geometry
+
+    ours, reflex = robot_hand_geometry(load_robot(), 0.03, 0.04, 0.02), make_hand_geometry(0.03, 0.04, 0.02)
+    assert torch.equal(ours.palm, reflex.palm) and torch.equal(ours.rest, reflex.rest)
+    assert ours.shoulder == (0.0, 0.0, 0.34) and ours.wrist_span == (0.4, 0.8)
+
+
+def test_the_planning_problem_of_a_hand_without_preshape(panda: RobotSpec, kin: ArmKinematics) -> None:
+    """The Panda's decision vector is [q_place (7) | q_grasp (7)]: bounds are the joint limits alone, the place
+    stage takes the grasp without a preshape, and every constraint's gradient matches finite differences."""
+    from planning_synthetic import DIMS, make_scene, make_scorer, object_pose, planning_config
+
+    from jointpnp_cli.planning.problem import PickPlaceProblem, Stage
+    from jointpnp_cli.robot.hand_model import robot_hand_geometry
+
+    hand = robot_hand_geometry(panda, 0.04, 0.05, 0.03, dtype=F64)
+    cfg = planning_config(w_grasp=0.0)  # the grasp model of a 6-D hand is trained separately
+    prob = PickPlaceProblem(make_scene(), make_scorer(), kin, hand, cfg)
+    lo, hi = prob.bounds
+    assert len(lo) == len(hi) == panda.n_x == 14
+    top = torch.eye(4, dtype=F64)  # palm straight down onto the object's top, closing across its width
+    top[:3, :3] = torch.stack([torch.tensor([0.0, 0.0, -1.0]), torch.tensor([-1.0, 0.0, 0.0]),
+                               torch.tensor([0.0, 1.0, 0.0])], dim=1).to(F64)  # fmt: skip
+    top[:3, 3] = object_pose()[:3, 3] + torch.tensor([0.0, 0.0, DIMS[2] / 2 + 0.01], dtype=F64)
+    ik = kin.ik(top[None], n_seeds=16)
+    assert bool(ik.success[0])
+    q_grasp = ik.q[0]
+    x = torch.stack([torch.cat([torch.tensor([0.75, 0.3, 0.0, -1.8, 0.1, 2.0, 0.5], dtype=F64), q_grasp])])
+    st = prob.state(x)
+    assert torch.equal(st.preshape, torch.zeros(1, dtype=F64)) and st.hand.shape[1] == hand.n_points + 2
+    for name, term in prob.constraint_terms(x.clone()).items():
+        xg = x.clone().requires_grad_(True)
+        assert torch.autograd.gradcheck(lambda v, n=name: prob.constraint_terms(v.clone())[n], (xg,), eps=1e-6,
+                                        atol=1e-6, rtol=1e-4), name  # fmt: skip
+        assert term.shape[0] == 1
+    place = PickPlaceProblem(make_scene(), make_scorer(), kin, hand, cfg, Stage.PLACE,
+                             fixed_grasp=(q_grasp.numpy(), 0.0))  # fmt: skip
+    assert place.full(x[0, :7].numpy()).shape == (14,)
+    assert place.constraint_terms(x[:, :7].clone())["place_hand"].shape == prob.constraint_terms(x)["place_hand"].shape

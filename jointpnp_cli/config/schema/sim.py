@@ -115,6 +115,7 @@ class HandJointsConfig:
     preshape: list[str] = field(default_factory=list)  # driven together by one angle; none for a parallel gripper
     closing: list[str] = field(default_factory=list)  # actuated: they close the hand
     passive: list[str] = field(default_factory=list)  # passive or coupled (springs, mimics)
+    geometry: str = "urdf"  # planning geometry: urdf (from the collision shapes) | reflex (robot/hand_geometry.py)
     control: HandControlConfig = field(default_factory=HandControlConfig)
 
 

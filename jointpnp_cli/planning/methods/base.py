@@ -191,14 +191,15 @@ def place_inits(ctx: PlanContext, grasps: GraspSamples, limit: int, per_grasp: i
     return reachable_places(cands, grasps, ctx.kin, ctx.cfg.planning, ctx.generator, per_grasp)
 
 
-def pairs(grasps: GraspSamples, places: list[PlaceInit]) -> np.ndarray:
-    """Rows [q_place | q_grasp | preshape] of every (grasp, its placements) pair, grasp order kept."""
+def pairs(grasps: GraspSamples, places: list[PlaceInit], n_pre: int) -> np.ndarray:
+    """Rows [q_place | q_grasp | preshape (``n_pre`` 0 or 1)] of every (grasp, its placements) pair, grasp order
+    kept."""
     rows = [
-        np.r_[p.q[k].cpu().numpy(), grasps.q[g].cpu().numpy(), float(grasps.preshape[g])]
+        np.r_[p.q[k].cpu().numpy(), grasps.q[g].cpu().numpy(), [float(grasps.preshape[g])] * n_pre]
         for g, p in enumerate(places)
         for k in range(len(p))
     ]
-    return np.asarray(rows, dtype=np.float64).reshape(-1, 2 * grasps.q.shape[-1] + 1)
+    return np.asarray(rows, dtype=np.float64).reshape(-1, 2 * grasps.q.shape[-1] + n_pre)
 
 
 def by_cost(ctx: PlanContext, xs: np.ndarray, fixed_grasp: bool = False) -> tuple[np.ndarray, list[TermReport]]:

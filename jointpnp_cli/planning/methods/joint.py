@@ -30,7 +30,7 @@ def joint(ctx: PlanContext) -> MethodResult:
     grasps = grasp_samples(ctx, grasp_pool(pl))
     if not len(grasps):
         return no_init(NO_GRASP, start)
-    xs = pairs(grasps, place_inits(ctx, grasps, pl.place_candidates, per_grasp=1))
+    xs = pairs(grasps, place_inits(ctx, grasps, pl.place_candidates, per_grasp=1), ctx.kin.spec.hand.n_preshape)
     if not len(xs):
         return no_init(NO_PLACE, start)
     xs = by_cost(ctx, xs)[0][: pl.n_inits]

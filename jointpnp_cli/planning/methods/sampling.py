@@ -33,7 +33,7 @@ from jointpnp_cli.planning.methods.base import (
     report,
     verdict,
 )
-from jointpnp_cli.planning.problem import Stage
+from jointpnp_cli.planning.problem import Stage, grasp_columns
 from jointpnp_cli.planning.solver import solve
 
 
@@ -44,7 +44,8 @@ def sampling(ctx: PlanContext) -> MethodResult:
     if not len(grasps):
         return no_init(NO_GRASP, start)
     per = math.ceil(pl.sampling_n / len(grasps))
-    xs = pairs(grasps, place_inits(ctx, grasps, max(pl.place_candidates, 2 * per), per_grasp=per))[: pl.sampling_n]
+    inits = place_inits(ctx, grasps, max(pl.place_candidates, 2 * per), per_grasp=per)
+    xs = pairs(grasps, inits, ctx.kin.spec.hand.n_preshape)[: pl.sampling_n]
     if not len(xs):
         return no_init(NO_PLACE, start)
     ranked, reps = by_cost(ctx, xs, fixed_grasp=True)
@@ -57,7 +58,7 @@ def _feasible_first(ctx: PlanContext, grasps: GraspSamples) -> GraspSamples:
     cannot move a sampled grasp, so one that violates them makes every pair it is in infeasible."""
     if not len(grasps):
         return grasps
-    x = torch.cat([grasps.q, grasps.preshape[:, None]], 1)
+    x = grasp_columns(grasps.q, grasps.preshape, ctx.kin.spec.hand.n_preshape)
     with torch.no_grad():
         cons = ctx.problem(Stage.GRASP).constraint_terms(x)
     worst = torch.stack([v.reshape(len(x), -1).amax(1) for v in cons.values()]).amax(0)

@@ -27,7 +27,7 @@ from jointpnp_cli.planning.methods.base import (
     place_inits,
     rank_by_terms,
 )
-from jointpnp_cli.planning.problem import Stage
+from jointpnp_cli.planning.problem import Stage, grasp_columns
 from jointpnp_cli.planning.solver import SolveResult, SolveStatus, solve, solve_ranked
 
 
@@ -38,14 +38,15 @@ def sequential(ctx: PlanContext) -> MethodResult:
     if not len(grasps):
         return no_init(NO_GRASP, start)
     gprob = ctx.problem(Stage.GRASP)
-    x0 = rank_by_terms(gprob, torch.cat([grasps.q, grasps.preshape[:, None]], 1).cpu().numpy())[: pl.n_inits]
+    columns = grasp_columns(grasps.q, grasps.preshape, ctx.kin.spec.hand.n_preshape)
+    x0 = rank_by_terms(gprob, columns.cpu().numpy())[: pl.n_inits]
     t_init = time.perf_counter() - start
     first = solve(gprob, x0, pl.solver, str(ctx.device))
     stages = {"grasp": first.status.value}
     if not first.feasible:
         reason = f"grasp stage found no feasible grasp ({first.status.value})"
         return failed(SolveStatus.INFEASIBLE, reason, t_init, first.wall_time_s, **_counts(len(x0), first, stages))
-    q_grasp, preshape = first.x[: ctx.kin.n], float(first.x[ctx.kin.n])
+    q_grasp, preshape = first.x[: ctx.kin.n], float(first.x[ctx.kin.n]) if ctx.kin.spec.hand.n_preshape else 0.0
     start = time.perf_counter()
     chosen = _grasps_from(ctx, q_grasp, preshape)
     places = place_inits(ctx, chosen, 2 * pl.place_candidates, per_grasp=pl.n_inits)[0]
@@ -66,6 +67,6 @@ def _counts(n: int, res: SolveResult, stages: dict[str, str]) -> dict[str, objec
 
 
 def _grasps_from(ctx: PlanContext, q: np.ndarray, preshape: float) -> GraspSamples:
-    """One-row :class:`GraspSamples` of a solved grasp (q (7,), preshape)."""
+    """One-row :class:`GraspSamples` of a solved grasp (q (dof,), preshape)."""
     qt = torch.as_tensor(q[None], dtype=torch.float64, device=ctx.device)
     return rank_grasps(ctx.scorer, ctx.scene, ctx.kin, qt, qt.new_tensor([preshape]))
