@@ -172,7 +172,7 @@ def new_run(args: BenchmarkArgs, console: Console) -> Run:
     }
     expected = sum(len(v) for v in chosen.values()) * len(spec.methods) * spec.repeats
     seed_info = {"config_seed": cfg.seed, "scene_seed": cfg.scenes.seed, "trials": seeds}
-    manifest = new_manifest(spec, seed_info, entries, expected)
+    manifest = new_manifest(spec, seed_info, entries, expected, cfg.robot.name)
     write_manifest(run_dir, manifest)
     generated = sum(1 for items in chosen.values() for _, src in items if src == "generated")
     if generated:

@@ -101,10 +101,13 @@ def host() -> dict[str, Any]:
     }
 
 
-def new_manifest(spec: BenchmarkSpec, seeds: dict[str, Any], scenes: dict[str, Any], expected: int) -> dict[str, Any]:
+def new_manifest(
+    spec: BenchmarkSpec, seeds: dict[str, Any], scenes: dict[str, Any], expected: int, robot: str
+) -> dict[str, Any]:
     return {
         "command": "benchmark",
         "spec": spec.to_json(),
+        "robot": robot,
         "seeds": seeds,
         "scenes": scenes,
         "expected_trials": expected,

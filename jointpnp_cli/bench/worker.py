@@ -77,6 +77,7 @@ def failure_record(task: TrialTask, status: TrialStatus, reason: str, elapsed_s:
         repeat=task.repeat,
         seed=task.seed,
         status=status,
+        robot=task.cfg.robot.name,
         failure_stage=FailureStage.RUNNER,
         failure_reason=reason,
         total_time_s=elapsed_s,

@@ -24,6 +24,7 @@ from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
+from jointpnp_cli.config.robots import DEFAULT_ROBOT
 from jointpnp_cli.execution.outcome import Outcome
 from jointpnp_cli.execution.record import Execution
 from jointpnp_cli.mapping.scene_model import Agreement
@@ -108,6 +109,7 @@ class TrialRecord:
     release_shift_m: float = math.nan  # its displacement over the same span (m)
     in_hand_shift_m: float = math.nan  # how far the pick object moved in the hand from the close to touchdown (m)
     in_hand_turn_deg: float = math.nan  # … and how far it turned (°): a placement planned for the grasp is off by it
+    robot: str = DEFAULT_ROBOT  # conf/robot/<name>.yaml (rows written before robots were data: the iiwa)
 
     def __post_init__(self) -> None:  # a plain string (a CSV cell) becomes its enum; an unknown one is an error
         object.__setattr__(self, "status", TrialStatus(self.status))

@@ -60,8 +60,9 @@ def trial(
     times: dict[str, float] = {}
     start = time.perf_counter()
     base = TrialRecord(
-        suite or scene.suite, scene.name, method, repeat, seed, TrialStatus.OK, n_clutter=n_clutter(scene)
-    )
+        suite or scene.suite, scene.name, method, repeat, seed, TrialStatus.OK, n_clutter=n_clutter(scene),
+        robot=cfg.robot.name,
+    )  # fmt: skip
     result = Trial(base)
     try:
         _run(scene, method, cfg, seed, out_dir, result, times)

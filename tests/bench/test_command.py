@@ -44,7 +44,7 @@ def test_a_folder_of_scene_files_through_dask_writes_every_file_resumes_and_repl
     assert result.exit_code == 0, result.output
     rows = _rows(run)
     assert sorted((r["suite"], r["scene"]) for r in rows) == [("mine", "mine_a"), ("mine", "mine_b")]
-    assert set(COLUMNS) <= set(rows[0])
+    assert set(COLUMNS) <= set(rows[0]) and {r["robot"] for r in rows} == {"iiwa7_reflex"}
     assert all(r["status"] in ("ok", "plan_failed", "motion_failed", "exec_failed") for r in rows)
     assert (run / "scenes" / "mine" / "mine_a.yaml").exists()
     for name in (*RUN_FILES, "report.html"):
@@ -56,7 +56,8 @@ def test_a_folder_of_scene_files_through_dask_writes_every_file_resumes_and_repl
         outcome = json.loads((trial / "outcome.json").read_text())
         assert outcome["status"] == r["status"] and (trial / "plan.json").exists()
         assert (trial / "final.png").exists() and not (trial / "grasp.png").exists()  # --pictures final (default)
-    assert "git_commit" in json.dumps(json.loads((run / "manifest.json").read_text()))
+    manifest = json.loads((run / "manifest.json").read_text())
+    assert "git_commit" in json.dumps(manifest) and manifest["robot"] == "iiwa7_reflex"
 
     again = runner.invoke(app, ["benchmark", "--resume", str(run), "--workers", "2"])
     assert again.exit_code == 0, again.output
