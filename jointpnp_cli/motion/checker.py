@@ -219,11 +219,7 @@ class MotionChecker:
 
     def joint_axes(self, q: JointVector) -> np.ndarray:
         """World directions (3, dof) of the arm's joint axes at ``q`` (the angular rows of the Jacobian)."""
-        pos = [*map(float, q), *self._hand_q]
-        zeros = [0.0] * len(pos)
-        ang = pybullet.calculateJacobian(self.robot, self.palm_link, [0.0, 0.0, 0.0], pos, zeros, zeros,
-                                         physicsClientId=self.cid)[1]  # fmt: skip
-        return np.array(ang)[:, : self.spec.n_arm]
+        return self.palm_jacobian(q)[3:]
 
     def vertical_in_palm(self, q: JointVector) -> np.ndarray:
         """The world vertical (3,) expressed in the palm frame at ``q`` (Rᵀ e_z, the last row of R)."""
