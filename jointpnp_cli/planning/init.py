@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import torch
+from scipy.fft import next_fast_len
 from torch import Tensor
 
 from jointpnp_cli.config.schema.planning import PlanningConfig
@@ -143,7 +144,9 @@ class Occupancy:
     """Layered 2-D occupancy around the place region: ``object`` and ``hand`` (L, nx, ny) bool (occupied for a
     point of the object / of the hand in that layer), ``origin`` (x, y) of the grid corner, ``cell`` (m),
     ``layers`` (L,) bottom height of each layer above ``top`` (the place surface z), ``radius`` R: kernels are
-    (2R+1)² cells centred on the object; ``spectra``: rFFTs of both maps at size ``shape``."""
+    (2R+1)² cells centred on the object; ``spectra``: rFFTs of both maps at size ``shape`` (the smallest fast FFT
+    size of at least the map + R cells per axis: a kernel reaches R cells, so the circular correlation does not
+    wrap into the map)."""
 
     object: np.ndarray
     hand: np.ndarray
@@ -172,7 +175,7 @@ def region_occupancy(scene: PlanScene, cfg: PlanningConfig) -> Occupancy:
     obj_map, hand_map = (_layered(sd, heights, layers, c + cfg.prior_free_sd)
                          for c in (cfg.object_clearance, cfg.hand_clearance))  # fmt: skip
     radius = math.ceil(HAND_PAD / cell)
-    shape = (nx + 2 * radius, ny + 2 * radius)
+    shape = (next_fast_len(nx + radius, real=True), next_fast_len(ny + radius, real=True))
     spectra = (np.fft.rfft2(obj_map, shape), np.fft.rfft2(hand_map, shape))
     return Occupancy(obj_map, hand_map, origin, cell, layers, scene.place_top, radius, shape, spectra)
 
@@ -204,9 +207,25 @@ def _layered(sd: np.ndarray, heights: np.ndarray, layers: np.ndarray, threshold:
 def fft_correlate(spectrum: np.ndarray, kernels: np.ndarray, occ: Occupancy) -> np.ndarray:
     """Collision counts ``(nx, ny)``: Σ_layers Σ_u K_l[u]·Occ_l[c + u] for kernels ``(L, 2R+1, 2R+1)`` (offset u
     at index u + R), from the occupancy's ``spectrum`` (L, …); outside the grid counts as free."""
-    flipped = kernels[:, ::-1, ::-1].astype(np.float64)
-    prod = (spectrum * np.fft.rfft2(flipped, occ.shape)).sum(0)
-    full = np.fft.irfft2(prod, occ.shape)
+    return _counts(_product(spectrum, kernels, occ), occ)
+
+
+def collision_counts(object_kernels: np.ndarray, hand_kernels: np.ndarray, occ: Occupancy) -> np.ndarray:
+    """:func:`fft_correlate` of the object kernels with the object map plus that of the hand kernels with the hand
+    map ``(nx, ny)``, in one inverse transform."""
+    return _counts(_product(occ.spectra[0], object_kernels, occ) + _product(occ.spectra[1], hand_kernels, occ), occ)
+
+
+def _product(spectrum: np.ndarray, kernels: np.ndarray, occ: Occupancy) -> np.ndarray:
+    """Σ_layers spectrum_l · rFFT(flipped K_l) at ``occ.shape``; empty layers (most of the object's) are skipped."""
+    live = np.flatnonzero(kernels.any(axis=(1, 2)))
+    flipped = kernels[live, ::-1, ::-1].astype(np.float64)
+    return (spectrum[live] * np.fft.rfft2(flipped, occ.shape)).sum(0)
+
+
+def _counts(product: np.ndarray, occ: Occupancy) -> np.ndarray:
+    """The map-sized window ``(nx, ny)`` of the inverse transform of a spectrum product."""
+    full = np.fft.irfft2(product, occ.shape)
     nx, ny = occ.object.shape[1:]
     r = occ.radius
     return full[r : r + nx, r : r + ny]
@@ -282,9 +301,8 @@ def place_candidates(
     found: list[np.ndarray] = []
     for k in range(cfg.yaws):
         yaw = -math.pi + 2 * math.pi * k / cfg.yaws
-        hits = fft_correlate(occ.spectra[0], kernel(obj, yaw, occ, z0), occ)
         k_hand = np.maximum(kernel(hand_pts, yaw, occ, z0), kernel(spheres, yaw, occ, z0, radii))
-        hits = hits + fft_correlate(occ.spectra[1], k_hand, occ)
+        hits = collision_counts(kernel(obj, yaw, occ, z0), k_hand, occ)
         free = (hits < 0.5) & _inside(xs, ys, yaw, scene)
         i, j = np.nonzero(free)
         found.append(np.column_stack([xs[i], ys[j], np.full(len(i), yaw)]))

@@ -14,6 +14,7 @@ from jointpnp_cli.geometry import invert_transform as invert
 from jointpnp_cli.planning.costs import task_cost
 from jointpnp_cli.planning.init import (
     LAYER_HEIGHT,
+    collision_counts,
     direct_correlate,
     fft_correlate,
     kernel,
@@ -46,6 +47,28 @@ def test_fft_correlation_equals_direct_correlation() -> None:
     shifted = np.zeros(occ.object.shape[1:])
     shifted[:-2, 1:] = occ.object[0, 2:, :-1]
     assert np.allclose(fft_correlate(occ.spectra[0], k, occ), shifted, atol=1e-8)
+
+
+def test_fft_correlation_does_not_wrap_at_the_kernel_reach() -> None:
+    """The transform size leaves no circular wrap: kernel cells R away read outside the map (free) even on a full
+    map; object and hand counts in one inverse transform are the sum of the two."""
+    scene, cfg = make_scene(), planning_config()
+    occ = region_occupancy(scene, cfg)
+    n_layers, side = occ.object.shape[0], 2 * occ.radius + 1
+    assert occ.shape[0] >= occ.object.shape[1] + occ.radius and occ.shape[1] >= occ.object.shape[2] + occ.radius
+    k = np.zeros((n_layers, side, side))
+    k[-1, [0, 0, -1, -1], [0, -1, 0, -1]] = 1.0  # the four corners: offsets (±R, ±R)
+    full = np.ones(occ.object.shape)
+    fast = fft_correlate(np.fft.rfft2(full, occ.shape), k, occ)
+    assert np.allclose(fast, direct_correlate(full, k), atol=1e-8)
+    assert fast[0, 0] == pytest.approx(1.0) and fast.max() == pytest.approx(4.0)  # a corner cell: only (+R, +R)
+    rng = np.random.default_rng(1)
+    k_obj, k_hand = ((rng.random((n_layers, side, side)) < 0.02).astype(float) for _ in range(2))
+    k_obj[1:] = 0.0  # empty layers are skipped
+    both = fft_correlate(occ.spectra[0], k_obj, occ) + fft_correlate(occ.spectra[1], k_hand, occ)
+    assert np.allclose(collision_counts(k_obj, k_hand, occ), both, atol=1e-8)
+    assert np.allclose(both, direct_correlate(occ.object.astype(float), k_obj)
+                       + direct_correlate(occ.hand.astype(float), k_hand), atol=1e-8)  # fmt: skip
 
 
 def test_occupancy_marks_obstacle_columns_by_layer() -> None:
