@@ -25,7 +25,7 @@ from torch.autograd.function import once_differentiable
 
 from jointpnp_cli.config import SDFConfig
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.mapping.sdf_grid import PoseLike, SDFGrid, as_matrix, build_object_sdf, normaliser, sample_inside
+from jointpnp_cli.mapping.sdf_grid import PoseLike, SDFGrid, as_matrix, build_object_sdf, normaliser, sample_coords
 from jointpnp_cli.perception.object_frame import object_frame
 from jointpnp_cli.perception.sense import Observation
 
@@ -83,6 +83,7 @@ class SceneSDF:
         self.tables: list[TablePlane] = list(tables)
         self.truncation = float(truncation)
         self._grids: dict[str, SDFGrid] = {}
+        self._maps: tuple[torch.Tensor, torch.Tensor] | None = None
 
     def add(self, grid: SDFGrid, pose: PoseLike | None = None, name: str | None = None) -> str:
         """Add an object's grid, optionally at a new world ← object ``pose``; returns its name."""
@@ -90,10 +91,12 @@ class SceneSDF:
         if key in self._grids:
             raise KeyError(f"scene already has a member named {key!r}")
         self._grids[key] = grid if pose is None else grid.with_pose(pose)
+        self._maps = None
         return key
 
     def remove(self, name: str) -> SDFGrid:
         """Take an object out (e.g. the one just picked); returns its grid."""
+        self._maps = None
         return self._grids.pop(name)
 
     @property
@@ -108,31 +111,46 @@ class SceneSDF:
         """``(N, 3G)``: every grid's grid_sample coordinates of the points, in one matrix product."""
         if not self._grids:
             return flat.new_zeros((len(flat), 0))
-        maps = [normaliser(g) for g in self._grids.values()]
-        a = torch.cat([m[0] for m in maps], dim=1)
-        b = torch.cat([m[1] for m in maps])
+        if self._maps is None:  # every grid's normaliser side by side (reset by add and remove)
+            maps = [normaliser(g) for g in self._grids.values()]
+            self._maps = torch.cat([m[0] for m in maps], dim=1), torch.cat([m[1] for m in maps])
+        a, b = self._maps
         return torch.addmm(b, flat.to(a.dtype), a)
 
-    def _evaluate(self, flat: torch.Tensor) -> tuple[torch.Tensor, list[tuple[torch.Tensor, torch.Tensor]]]:
-        """No autograd: values ``(M, N)`` clipped to the truncation, and per member the sparse gradients
-        ``(idx (n,), grad (n, 3))`` of the points where it is below the truncation."""
+    def _grid_samples(self, flat: torch.Tensor, values: torch.Tensor) -> _Samples:
+        """No autograd: every grid's samples at the points inside its box (below the truncation where the grid's
+        own is larger), written into ``values`` (rows 0 … G−1); one gather and one scatter for all grids."""
+        grids = list(self._grids.values())
+        coords = self._grid_coords(flat)
+        ok = coords.abs() <= 1.0
+        inside = (ok[:, 0::3] & ok[:, 1::3] & ok[:, 2::3]).T  # (G, N)
+        member, point = inside.nonzero().unbind(1)  # by grid, then point
+        picked = coords.view(-1, 3).index_select(0, point * len(grids) + member)
+        parts = [sample_coords(g, c) for g, c in zip(grids, picked.split(inside.sum(1).tolist()), strict=True)]
+        value = _joined(parts, 1)[0].to(flat.dtype)
+        grad = _joined([out[1:].T @ g.pose[:3, :3].T for g, out in zip(grids, parts, strict=True)], 0).to(flat.dtype)
+        wide = [g.truncation > self.truncation for g in grids]
+        if any(wide):
+            keep = (value < self.truncation) | ~torch.tensor(wide, device=member.device)[member]
+            member, point, value, grad = member[keep], point[keep], value[keep], grad[keep]
+        values.view(-1).index_put_((member * len(flat) + point,), value)
+        return _Samples(member, point, grad)
+
+    def _evaluate(self, flat: torch.Tensor) -> tuple[torch.Tensor, _Samples]:
+        """No autograd: values ``(M, N)`` clipped to the truncation, and the members' gradients where they are
+        below it (:class:`_Samples`)."""
         values = flat.new_full((len(self), len(flat)), self.truncation)
-        grads: list[tuple[torch.Tensor, torch.Tensor]] = []
+        parts: list[_Samples] = []
         with torch.no_grad():
-            coords = self._grid_coords(flat)
-            for m, grid in enumerate(self._grids.values()):
-                idx, value, grad = sample_inside(grid, flat, coords[:, 3 * m : 3 * m + 3])
-                if grid.truncation > self.truncation:
-                    near = value < self.truncation
-                    idx, value, grad = idx[near], value[near], grad[near]
-                values[m, idx] = value
-                grads.append((idx, grad))
+            if self._grids:
+                parts.append(self._grid_samples(flat, values))
             for m, table in enumerate(self.tables, start=len(self._grids)):
                 value, grad = table.signed_distance(flat)
                 near = value < self.truncation
                 values[m] = torch.where(near, value, self.truncation)
-                grads.append((near.nonzero().squeeze(1), grad[near]))
-        return values, grads
+                idx = near.nonzero().squeeze(1)
+                parts.append(_Samples(torch.full_like(idx, m), idx, grad[near]))
+        return values, _Samples.cat(parts, flat)
 
     def member_values(self, points: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Every member's value ``(M, N)`` and gradient ``(M, N, 3)`` at points ``(..., 3)`` (flattened).
@@ -141,10 +159,9 @@ class SceneSDF:
         (where a value is clipped its gradient is zero). No autograd.
         """
         flat = points.reshape(-1, 3)
-        values, sparse = self._evaluate(flat)
+        values, s = self._evaluate(flat)
         grads = flat.new_zeros((len(self), len(flat), 3))
-        for m, (idx, grad) in enumerate(sparse):
-            grads[m, idx] = grad
+        grads[s.member, s.point] = s.grad
         return values, grads
 
     def query(self, points: torch.Tensor, temperature: float | None = None) -> tuple[torch.Tensor, torch.Tensor]:
@@ -162,20 +179,38 @@ class SceneSDF:
         return value.reshape(lead), grad.reshape(*lead, 3)
 
     def combine(self, flat: torch.Tensor, temperature: float | None) -> tuple[torch.Tensor, torch.Tensor]:
-        """No autograd: the (soft-)min value ``(N,)`` and its gradient ``(N, 3)`` at points ``(N, 3)``."""
-        values, sparse = self._evaluate(flat)
+        """No autograd: the (soft-)min value ``(N,)`` and its gradient ``(N, 3)`` at points ``(N, 3)`` (a point's
+        member gradients are added in member order)."""
+        values, s = self._evaluate(flat)
         grad = torch.zeros_like(flat)
         if temperature is None:
             value, arg = values.min(0)
-            for m, (idx, g) in enumerate(sparse):
-                won = arg[idx] == m
-                grad[idx[won]] = g[won]
+            won = arg[s.point] == s.member
+            grad[s.point[won]] = s.grad[won]
         else:
             value = soft_min(values, temperature, dim=0)
             weight = torch.softmax(-values / temperature, dim=0)
-            for m, (idx, g) in enumerate(sparse):
-                grad.index_add_(0, idx, weight[m, idx, None] * g)
+            picked = weight.view(-1).index_select(0, s.member * len(flat) + s.point)
+            grad.index_add_(0, s.point, picked[:, None] * s.grad)
         return value, grad
+
+
+@dataclass(frozen=True)
+class _Samples:
+    """Sparse member gradients: sample k is member ``member[k]`` at point ``point[k]`` with world gradient
+    ``grad[k] (3,)``; ordered by member, then point."""
+
+    member: torch.Tensor
+    point: torch.Tensor
+    grad: torch.Tensor
+
+    @staticmethod
+    def cat(parts: list[_Samples], like: torch.Tensor) -> _Samples:
+        """The samples of ``parts`` in order (none: empty, on ``like``'s device and dtype)."""
+        if not parts:
+            empty = torch.zeros(0, dtype=torch.long, device=like.device)
+            return _Samples(empty, empty, like.new_zeros((0, 3)))
+        return _Samples(*(_joined(list(t), 0) for t in zip(*((p.member, p.point, p.grad) for p in parts), strict=True)))
 
 
 class _SceneField(torch.autograd.Function):
@@ -227,6 +262,11 @@ def observed_scene_sdf(
         if name not in skip and len(cloud) > 0
     }
     return build_scene_sdf(objects, tables, cfg.sdf)
+
+
+def _joined(parts: list[torch.Tensor], dim: int) -> torch.Tensor:
+    """``torch.cat(parts, dim)`` without the copy of a single part."""
+    return parts[0] if len(parts) == 1 else torch.cat(parts, dim)
 
 
 def soft_min(values: torch.Tensor, temperature: float, dim: int = -1) -> torch.Tensor:

@@ -299,6 +299,12 @@ def sample_inside(
         return idx, out[0].to(points.dtype), (out[1:].T @ grid.pose[:3, :3].T).to(points.dtype)
 
 
+def sample_coords(grid: SDFGrid, coords: torch.Tensor) -> torch.Tensor:
+    """``(4, n)``: value (m) and stored gradient (object axes) at grid_sample coordinates ``(n, 3)`` inside the
+    grid (:func:`normaliser`); no autograd."""
+    return _grid_sample(grid.volume, coords)
+
+
 def normaliser(grid: SDFGrid) -> tuple[torch.Tensor, torch.Tensor]:
     """``(A (3, 3), b (3,))``: ``p @ A + b`` are the grid_sample coordinates (inside: all in [-1, 1]) of world
     points ``p`` (float32)."""
