@@ -343,15 +343,25 @@ def _rank(
     order = torch.argsort(cost).cpu().numpy()
     xy = poses[:, :2, 3].cpu().numpy()
     yaw = np.round(np.arctan2(poses[:, 1, 0].cpu().numpy(), poses[:, 0, 0].cpu().numpy()), 6)
-    kept: list[int] = []
-    for idx in order:
-        near = [k for k in kept if yaw[k] == yaw[idx] and np.hypot(*(xy[k] - xy[idx])) < cfg.prior_separation]
-        if not near:
-            kept.append(int(idx))
-            if len(kept) >= limit:
-                break
+    kept = thin(order, xy, yaw, cfg.prior_separation, limit)
     sel = torch.as_tensor(kept, dtype=torch.long, device=poses.device)
     return PlaceCandidates(poses[sel], cost[sel])
+
+
+def thin(order: np.ndarray, xy: np.ndarray, yaw: np.ndarray, separation: float, limit: int) -> list[int]:
+    """Greedy thinning: the first ``limit`` candidates (indices into ``xy (C, 2)`` m, ``yaw (C,)``) taken in
+    ``order``, each skipped when a kept one of the same yaw lies closer than ``separation`` (m); one vectorised
+    pass over the rest per kept candidate."""
+    ranked_xy, ranked_yaw = xy[order], yaw[order]
+    free = np.ones(len(order), dtype=bool)
+    kept: list[int] = []
+    while len(kept) < limit and free.any():
+        i = int(np.argmax(free))
+        kept.append(int(order[i]))
+        free[i] = False
+        d = ranked_xy[i + 1 :] - ranked_xy[i]
+        free[i + 1 :] &= ~((ranked_yaw[i + 1 :] == ranked_yaw[i]) & (np.hypot(d[:, 0], d[:, 1]) < separation))
+    return kept
 
 
 # ----------------------------------------------------------------------------- IK for placements

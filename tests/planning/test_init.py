@@ -23,6 +23,7 @@ from jointpnp_cli.planning.init import (
     reachable_places,
     region_occupancy,
     sample_grasps,
+    thin,
     wrist_reachable,
 )
 from jointpnp_cli.planning.problem import transform_points_t
@@ -69,6 +70,18 @@ def test_fft_correlation_does_not_wrap_at_the_kernel_reach() -> None:
     assert np.allclose(collision_counts(k_obj, k_hand, occ), both, atol=1e-8)
     assert np.allclose(both, direct_correlate(occ.object.astype(float), k_obj)
                        + direct_correlate(occ.hand.astype(float), k_hand), atol=1e-8)  # fmt: skip
+
+
+def test_thinning_keeps_the_first_of_each_neighbourhood_per_yaw() -> None:
+    """In rank order: a candidate within the separation of a kept one of the same yaw is skipped; another yaw, or
+    the separation apart, is kept; at most ``limit``."""
+    xy = np.array([[0.0, 0.0], [0.02, 0.0], [0.02, 0.0], [0.03, 0.0], [0.0, 0.01], [0.5, 0.5]])
+    yaw = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
+    order = np.array([1, 0, 2, 3, 4, 5])
+    assert thin(order, xy, yaw, 0.03, 10) == [1, 2, 5]  # 0, 3, 4 lie within 3 cm of candidate 1 (same yaw)
+    assert thin(np.arange(6), xy, yaw, 0.03, 10) == [0, 2, 3, 5]  # 3 is exactly 3 cm from 0: kept
+    assert thin(np.arange(6), xy, yaw, 0.03, 2) == [0, 2]
+    assert thin(np.zeros(0, dtype=int), xy[:0], yaw[:0], 0.03, 5) == []
 
 
 def test_occupancy_marks_obstacle_columns_by_layer() -> None:
