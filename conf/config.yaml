@@ -10,3 +10,9 @@ defaults:
 
 seed: 0
 device: auto     # auto | cpu | cuda | cuda:N
+
+grasp:  # a grasp model and its data belong to one robot's hand
+  model:
+    checkpoint: ${robot.grasp_checkpoint}
+  data:
+    out_dir: data/grasps/${robot.name}

@@ -32,3 +32,4 @@ hand:
     release_velocity: 0.01  # m/s
 self_collision_exclusions: []
 home: [0.0, -0.3, 0.0, -2.2, 0.0, 1.9, 0.785398163397]  # palm about 10 degrees off straight down
+grasp_checkpoint: checkpoints/grasp_voxel_panda.pt

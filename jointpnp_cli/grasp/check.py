@@ -31,10 +31,11 @@ from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.grasp.data import data_root, unit_rng
 from jointpnp_cli.grasp.inference import infer_grasps
 from jointpnp_cli.grasp.model import GraspModel
-from jointpnp_cli.grasp.sampler import sample_for_frame
+from jointpnp_cli.grasp.sampler import gripper_of, sample_for_frame
 from jointpnp_cli.grasp.splits import grasp_object, object_splits
 from jointpnp_cli.grasp.train import log_line
 from jointpnp_cli.grasp.trial import GraspBench, build_bench, run_trial
+from jointpnp_cli.robot.spec import robot_spec
 from jointpnp_cli.scene.generate import PICK_TABLE
 
 POSE_OFFSET = 1000  # check poses are (object, POSE_OFFSET + k): never a data pose
@@ -58,7 +59,7 @@ def mcnemar_p(only_a: int, only_b: int) -> float:
 
 
 def _predicted(model: GraspModel, bench: GraspBench, grasp: np.ndarray) -> float:
-    """The model's P(success) of one grasp (7,) on the bench's sensed view."""
+    """The model's P(success) of one grasp (6 or 7,) on the bench's sensed view."""
     obs = bench.observation
     with torch.no_grad():
         code = model.condition(
@@ -84,11 +85,12 @@ def check_view(
     inferred = infer_grasps(
         model, bench.observation.voxels.occupancy, frame.dims, n_samples, gen, maxiter, table_z=table_z
     )
-    heuristic = sample_for_frame(frame, PICK_TABLE.top_z, 1, data, rng)[0]
+    spec = robot_spec(cfg.robot)
+    heuristic = sample_for_frame(frame, PICK_TABLE.top_z, 1, data, rng, hand=gripper_of(spec))[0]
     rows = []
     for method, grasp, prob, infer_s in (
         ("optimized", inferred.grasps[0], float(inferred.success_prob[0]), inferred.time_s),
-        ("heuristic", heuristic.grasp.vector(), None, 0.0),
+        ("heuristic", heuristic.grasp.vector(spec.hand.n_preshape), None, 0.0),
     ):
         outcome = run_trial(bench, GraspConfig.from_vector(grasp), data)
         rows.append(

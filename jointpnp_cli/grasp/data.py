@@ -7,8 +7,8 @@ same whatever the number of workers or the order of the run. Each unit writes on
     <out_dir>/<split>/shard_<object slug>_<pose>.npz        (written to a temp file, then renamed)
       voxels  uint8   (32, 32, 32)  occupancy of the sensed partial cloud in the object frame (perception)
       dims    float32 (3,)          object box (dx, dy, dz), m
-      grasps  float32 (G, 7)        GraspConfig.vector(): palm x, y, z, roll, pitch, yaw in the object frame,
-                                    preshape
+      grasps  float32 (G, 6 or 7)   GraspConfig.vector(): palm x, y, z, roll, pitch, yaw in the object frame,
+                                    preshape (a hand that has one)
       labels  uint8   (G,)          1 = success (raised ≥ success_lift, held by ≥ 2 finger links,
                                     turned < 10° in the hand)
       top     uint8   (G,)          1 = top-face grasp
@@ -43,9 +43,11 @@ import numpy as np
 
 from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.grasp.sampler import sample_for_frame
+from jointpnp_cli.grasp.config_space import grasp_dim
+from jointpnp_cli.grasp.sampler import gripper_of, sample_for_frame
 from jointpnp_cli.grasp.splits import SPLITS, grasp_object, object_slug, object_splits
 from jointpnp_cli.grasp.trial import GraspBench, build_bench, run_trial
+from jointpnp_cli.robot.spec import robot_spec
 from jointpnp_cli.scene.generate import PICK_TABLE
 
 
@@ -137,11 +139,13 @@ def _skip(root: Path, unit: Unit, reason: str) -> dict[str, Any]:
 
 def _trials(bench: GraspBench, cfg: Config, rng: np.random.Generator) -> dict[str, Any]:
     """Sample and run the unit's grasps; the per-grasp arrays of its shard."""
-    data = cfg.grasp.data
-    grasps = sample_for_frame(bench.observation.object_frame, PICK_TABLE.top_z, data.grasps_per_pose, data, rng)
+    data, spec = cfg.grasp.data, robot_spec(cfg.robot)
+    n_pre = spec.hand.n_preshape
+    grasps = sample_for_frame(bench.observation.object_frame, PICK_TABLE.top_z, data.grasps_per_pose, data, rng,
+                              hand=gripper_of(spec))  # fmt: skip
     outcomes = [run_trial(bench, g.grasp, data) for g in grasps]
     return {
-        "grasps": np.array([g.grasp.vector() for g in grasps], dtype=np.float32).reshape(-1, 7),
+        "grasps": np.array([g.grasp.vector(n_pre) for g in grasps], dtype=np.float32).reshape(-1, grasp_dim(n_pre)),
         "labels": np.array([o.success for o in outcomes], dtype=np.uint8),
         "top": np.array([g.top for g in grasps], dtype=np.uint8),
         "lifted": np.array([o.lifted_m for o in outcomes], dtype=np.float32),
@@ -334,7 +338,7 @@ def load_dataset(directory: str | Path, split: str | None = None) -> GraspDatase
         voxels=np.stack(views["voxels"]).astype(np.uint8),
         dims=np.stack(views["dims"]).astype(np.float32),
         view_of_grasp=np.concatenate(per_grasp["view"]),
-        grasps=np.concatenate(per_grasp["grasps"]).astype(np.float32).reshape(-1, 7),
+        grasps=np.concatenate(per_grasp["grasps"]).astype(np.float32),
         labels=np.concatenate(per_grasp["labels"]).astype(np.uint8),
         top=np.concatenate(per_grasp["top"]).astype(np.uint8),
         lifted=np.concatenate(per_grasp["lifted"]).astype(np.float32),

@@ -4,7 +4,8 @@ Each of ``n`` samples from the object-conditioned MDN (palms inside the object's
 by scipy's L-BFGS-B on the grasp cost −log F(θ) − w_prior · log p_MDN(θ) with torch gradients; bounds:
 preshape [0, π/2], palm position within ``margin`` of the box (and ``table_margin`` above the table when its
 height is given), angles free. The result lists the refined grasps best (lowest cost) first.
-All grasps are 7-D ``[x, y, z, roll, pitch, yaw, preshape]`` in the object frame (m, rad).
+Grasps are ``[x, y, z, roll, pitch, yaw(, preshape)]`` in the object frame (m, rad): 7-D for a hand with a
+preshape, 6-D without (the model's size).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import numpy as np
 import torch
 from scipy.optimize import minimize
 
-from jointpnp_cli.grasp.config_space import PRESHAPE_MAX, GraspConfig
+from jointpnp_cli.grasp.config_space import POSE_DIM, PRESHAPE_MAX, GraspConfig
 from jointpnp_cli.grasp.model import GraspModel, ObjectCode
 
 Bounds = list[tuple[float | None, float | None]]
@@ -25,8 +26,8 @@ Bounds = list[tuple[float | None, float | None]]
 
 @dataclass(frozen=True)
 class InferredGrasps:
-    """Refined grasps (n, 7), best first, with their ``costs`` (n,), success probabilities F (n,),
-    ``log_prior`` (n,), the MDN samples they started from ``initial`` (n, 7) and L-BFGS-B ``iterations``."""
+    """Refined grasps (n, D), best first, with their ``costs`` (n,), success probabilities F (n,),
+    ``log_prior`` (n,), the MDN samples they started from ``initial`` (n, D) and L-BFGS-B ``iterations``."""
 
     grasps: np.ndarray
     costs: np.ndarray
@@ -42,10 +43,12 @@ class InferredGrasps:
 
 
 def grasp_bounds(
-    dims: np.ndarray, margin: float = 0.3, table_z: float | None = None, table_margin: float = 0.02
-) -> Bounds:
-    """L-BFGS-B bounds of the 7-D grasp on a box ``dims`` (m): position in the box ± ``margin`` (z from
-    ``table_z + table_margin`` when given, else from the box bottom), angles free, preshape [0, π/2]."""
+    dims: np.ndarray, margin: float = 0.3, table_z: float | None = None, table_margin: float = 0.02,
+    n_preshape: int = 1,
+) -> Bounds:  # fmt: skip
+    """L-BFGS-B bounds of the grasp on a box ``dims`` (m): position in the box ± ``margin`` (z from
+    ``table_z + table_margin`` when given, else from the box bottom), angles free, the preshape (if the hand has
+    one: ``n_preshape`` 1) [0, π/2]."""
     half = 0.5 * np.asarray(dims, dtype=float)
     z_low = -half[2] if table_z is None else table_z + table_margin
     return [
@@ -55,7 +58,7 @@ def grasp_bounds(
         (None, None),
         (None, None),
         (None, None),
-        (0.0, PRESHAPE_MAX),
+        *[(0.0, PRESHAPE_MAX)] * n_preshape,
     ]
 
 
@@ -89,7 +92,7 @@ def around(x0: np.ndarray, bounds: Bounds, trust_region: tuple[float, float] | N
         return bounds
     out: Bounds = []
     for i, (lo, hi) in enumerate(bounds):
-        if i == len(bounds) - 1:
+        if i >= POSE_DIM:
             out.append((lo, hi))
             continue
         r = trust_region[0] if i < 3 else trust_region[1]
@@ -150,7 +153,7 @@ def infer_grasps(
     dim_t = torch.as_tensor(np.asarray(dims, dtype=float)[None], dtype=dtype, device=net.device)
     with torch.no_grad():
         code = net.condition(vox, dim_t)
-    bounds = grasp_bounds(dims, table_z=table_z)
+    bounds = grasp_bounds(dims, table_z=table_z, n_preshape=net.norm.dim - POSE_DIM)
     init = sample_initial(code, dims, n_samples, bounds, generator).cpu().numpy()
     per_grasp = [around(x0, bounds, trust_region) for x0 in init]
     if batched:

@@ -18,13 +18,14 @@ from jointpnp_cli.grasp.config_space import GRASP_DIM
 
 
 class GraspNormalizer(nn.Module):
-    """Per-dimension affine normalisation of the 7-D grasp; ``mean``/``std`` (7,) are checkpoint buffers."""
+    """Per-dimension affine normalisation of the grasp (6- or 7-D); ``mean``/``std`` are checkpoint buffers."""
 
     mean: Tensor
     std: Tensor
 
     def __init__(self, dim: int = GRASP_DIM) -> None:
         super().__init__()
+        self.dim = dim
         self.register_buffer("mean", torch.zeros(dim))
         self.register_buffer("std", torch.ones(dim))
 

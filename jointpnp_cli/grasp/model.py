@@ -38,13 +38,13 @@ from jointpnp_cli.config.robots import DEFAULT_ROBOT
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError, Problem
 from jointpnp_cli.geometry import euler_to_matrix_t
-from jointpnp_cli.grasp.config_space import GRASP_DIM
+from jointpnp_cli.grasp.config_space import GRASP_DIM, POSE_DIM
 from jointpnp_cli.grasp.mdn import GraspNormalizer, Mixture, MixtureHead
 
 CHECKPOINT_FORMAT = "jointpnp.grasp_voxel"
 CHECKPOINT_VERSION = 1
 VOXEL_DIM = 32
-GRASP_FEATURES = 22  # see grasp_features()
+POSE_FEATURES = 21  # see grasp_features(); + the preshape entries
 
 
 def mlp(sizes: list[int], dropout: float = 0.0) -> nn.Sequential:
@@ -80,11 +80,12 @@ class VoxelEncoder(nn.Module):
 
 
 def grasp_features(grasps: Tensor, dims: Tensor, norm: GraspNormalizer) -> Tensor:
-    """Geometric features (N, 22) of grasps (N, 7) on object boxes ``dims`` (N, 3) m, smooth in the grasp.
+    """Geometric features (N, 21 + P) of grasps (N, 6 + P) (P preshape entries) on object boxes ``dims`` (N, 3) m,
+    smooth in the grasp.
 
     [normalised palm position (3), palm position / (half extent + 2 cm) (3), palm approach axis x and
     thumb→finger axis z in the object frame (6), object centre in the palm frame / 0.1 m (3), half extent of
-    the box along the palm's x, y, z axes / 0.1 m (3), dims / 0.1 m (3), normalised preshape (1)]. Rotation
+    the box along the palm's x, y, z axes / 0.1 m (3), dims / 0.1 m (3), normalised preshape (P)]. Rotation
     matrices instead of Euler angles: no wrap-around at ±π, no gimbal lock at the top-grasp pitch π/2.
     """
     rot = euler_to_matrix_t(grasps[:, 3:6])  # (N, 3, 3) palm → object
@@ -93,7 +94,7 @@ def grasp_features(grasps: Tensor, dims: Tensor, norm: GraspNormalizer) -> Tenso
     extent = ((rot.square() + 1e-4).sqrt().transpose(-1, -2) @ (0.5 * dims).unsqueeze(-1)).squeeze(-1)
     u = norm.normalize(grasps)
     rel = pos / (0.5 * dims + 0.02)
-    parts = [u[:, :3], rel, rot[..., 0], rot[..., 2], centre_in_palm / 0.1, extent / 0.1, dims / 0.1, u[:, 6:7]]
+    parts = [u[:, :3], rel, rot[..., 0], rot[..., 2], centre_in_palm / 0.1, extent / 0.1, dims / 0.1, u[:, POSE_DIM:]]
     return torch.cat(parts, dim=-1)
 
 
@@ -116,10 +117,11 @@ class GraspClassifier(nn.Module):
     def __init__(self, cfg: GraspModelConfig, norm: GraspNormalizer) -> None:
         super().__init__()
         self.encoder = VoxelEncoder(list(cfg.channels), cfg.feature_dim)
+        n_features = POSE_FEATURES + norm.dim - POSE_DIM
         self.norm = norm
         half = max(cfg.object_hidden // 2, 8)
         self.object_branch = mlp([cfg.feature_dim + 3, cfg.object_hidden, half])
-        self.grasp_branch = mlp([GRASP_FEATURES, cfg.grasp_hidden, cfg.grasp_hidden])
+        self.grasp_branch = mlp([n_features, cfg.grasp_hidden, cfg.grasp_hidden])
         self.head = nn.Sequential(
             mlp([half + cfg.grasp_hidden, cfg.head_hidden, cfg.head_hidden // 2], cfg.dropout),
             nn.Linear(cfg.head_hidden // 2, 1),
@@ -160,7 +162,7 @@ class GraspPrior(nn.Module):
         super().__init__()
         self.norm = norm
         self.trunk = mlp([cfg.feature_dim + 3, cfg.prior_hidden, cfg.prior_hidden])
-        self.mixture_head = MixtureHead(cfg.prior_hidden, cfg.components, GRASP_DIM)
+        self.mixture_head = MixtureHead(cfg.prior_hidden, cfg.components, norm.dim)
 
     def condition(self, encoding: Tensor) -> Mixture:
         """The mixture of each view (V components sets) from encodings (V, E+3)."""
@@ -194,12 +196,13 @@ class ObjectCode:
 
 
 class GraspModel(nn.Module):
-    """Classifier + prior sharing one voxel encoder and one grasp normalisation; the grasp cost."""
+    """Classifier + prior sharing one voxel encoder and one grasp normalisation; the grasp cost. ``grasp_dim``:
+    7 for a hand with a preshape, 6 without (:func:`~jointpnp_cli.grasp.config_space.grasp_dim`)."""
 
-    def __init__(self, cfg: GraspModelConfig) -> None:
+    def __init__(self, cfg: GraspModelConfig, grasp_dim: int = GRASP_DIM) -> None:
         super().__init__()
         self.cfg = cfg
-        self.norm = GraspNormalizer()
+        self.norm = GraspNormalizer(grasp_dim)
         self.classifier = GraspClassifier(cfg, self.norm)
         self.prior = GraspPrior(cfg, self.norm)
 
@@ -284,7 +287,7 @@ def _model_from(blob: dict[str, Any], path: Path | str) -> GraspModel:
     try:
         known = {f.name for f in dataclasses.fields(GraspModelConfig)}
         cfg = GraspModelConfig(**{k: v for k, v in dict(blob["model_config"]).items() if k in known})
-        model = GraspModel(cfg)
+        model = GraspModel(cfg, int(blob["state_dict"]["norm.mean"].shape[0]))  # the grasp's size: 6 or 7
         model.load_state_dict(blob["state_dict"])
     except (KeyError, TypeError, ValueError, RuntimeError) as exc:
         raise CheckpointError(path, f"incompatible weights or architecture ({_short(exc)})") from None

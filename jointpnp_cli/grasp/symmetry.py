@@ -43,7 +43,7 @@ def transform_dims(dims: Tensor, k: int) -> Tensor:
 
 
 def transform_grasps(grasps: Tensor, k: int) -> Tensor:
-    """Grasps (N, 7) [x, y, z, roll, pitch, yaw, preshape] → the same grasps on the transformed object."""
+    """Grasps (N, 6 or 7) [x, y, z, roll, pitch, yaw(, preshape)] → the same grasps on the transformed object."""
     if k == 0:
         return grasps
     s = symmetry_matrix(k, grasps.dtype).to(grasps.device)

@@ -382,7 +382,7 @@ def fit_model(
 ) -> tuple[GraspModel, History]:
     """A new model trained on ``train`` (classifier, then prior), selected on ``val``, in eval mode."""
     torch.manual_seed(tcfg.seed)
-    model = GraspModel(mcfg).to(device)
+    model = GraspModel(mcfg, train.grasps.shape[1]).to(device)  # the grasp's size follows the hand (6 or 7)
     model.norm.fit(train.grasps.to(device))
     history = History()
     train_classifier(model, train, val, tcfg, tcfg.epochs if epochs is None else epochs, history, progress)

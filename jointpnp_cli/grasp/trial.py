@@ -36,6 +36,7 @@ from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.grasp.splits import GraspObject
 from jointpnp_cli.perception.cloud import SensingError
 from jointpnp_cli.perception.sense import Observation, sense
+from jointpnp_cli.robot.spec import robot_spec
 from jointpnp_cli.scene.generate import PICK_TABLE
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TargetSpec, TaskSpec
 from jointpnp_cli.sim.hand import FloatingHand, min_jerk
@@ -154,7 +155,7 @@ def build_bench(obj: GraspObject, cfg: Config, rng: np.random.Generator) -> Gras
         return None
     centre = observation.object_frame.pose.position
     park = Pose(np.array([centre[0], centre[1], PARK_HEIGHT]), Rotation.from_euler("y", np.pi / 2).as_quat())
-    hand = FloatingHand(world.client, cfg.sim.physics, park)
+    hand = FloatingHand(world.client, cfg.sim.physics, park, robot=robot_spec(cfg.robot))
     rest_z = float(world.object_pose(OBJECT).position[2])
     return GraspBench(world, hand, observation, world.save_state(), rest_z, cfg)
 

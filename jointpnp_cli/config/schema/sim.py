@@ -147,3 +147,4 @@ class RobotConfig:
     self_collision_exclusions: list[list[str]] = field(default_factory=list)  # link pairs the checker ignores
     home: list[float] = MISSING  # rad, one per arm joint
     stow_offset: list[float] = field(default_factory=lambda: [0.0, 0.0, -5.0])  # moved here while sensing
+    grasp_checkpoint: str = "checkpoints/grasp_voxel.pt"  # its grasp model (conf/config.yaml: grasp.model.checkpoint)
