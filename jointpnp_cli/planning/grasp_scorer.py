@@ -26,10 +26,13 @@ class GraspScorer:
         self.model, self.code, self.w_prior = model, code, float(w_prior)
         mix = code.mixture
         turns = torch.arange(-2, 3, dtype=mix.means.dtype, device=mix.means.device) * TWO_PI
-        images = torch.zeros(len(turns) ** 2, 7, dtype=mix.means.dtype, device=mix.means.device)
+        self.dim = int(mix.means.shape[-1])  # 7, or 6 for a hand without a preshape
+        images = torch.zeros(len(turns) ** 2, self.dim, dtype=mix.means.dtype, device=mix.means.device)
         images[:, 3], images[:, 5] = turns.repeat_interleave(len(turns)), turns.repeat(len(turns))
-        self._images = images  # (25, 7): 2π turns of roll and yaw
-        self._inv_tril = torch.linalg.inv(mix.scale_tril[0]).detach()  # (K, 7, 7)
+        self._images = images  # (25, D): 2π turns of roll and yaw
+        self._flip = torch.zeros(self.dim, dtype=mix.means.dtype, device=mix.means.device)
+        self._flip[3] = self._flip[5] = math.pi
+        self._inv_tril = torch.linalg.inv(mix.scale_tril[0]).detach()  # (K, D, D)
         self._log_norm = (
             mix.log_weights[0]
             - mix.scale_tril[0].diagonal(dim1=-2, dim2=-1).log().sum(-1)
@@ -54,7 +57,7 @@ class GraspScorer:
         return self.code.mixture
 
     def log_success(self, grasps: Tensor) -> Tensor:
-        """log F ``(N,)`` of grasps ``(N, 7)``."""
+        """log F ``(N,)`` of grasps ``(N, D)``."""
         return self.model.log_prob_success(self.code, grasps)
 
     def log_prior(self, grasps: Tensor) -> Tensor:
@@ -63,11 +66,11 @@ class GraspScorer:
         both representations and the 2π images of roll and yaw (k = −2 … 2), the density is smooth across the
         seams (a plain wrap would jump there and stall L-BFGS-B line searches); only the gimbal (pitch = ±π/2,
         a palm straight down) stays singular, as in any Euler chart."""
-        flipped = grasps + grasps.new_tensor([0.0, 0.0, 0.0, math.pi, 0.0, math.pi, 0.0])
+        flipped = grasps + self._flip.to(grasps)
         flipped = torch.cat([flipped[:, :4], math.pi - grasps[:, 4:5], flipped[:, 5:]], dim=1)
-        pts = torch.stack([grasps, flipped], 1)[:, :, None, :] + self._images.to(grasps)  # (N, 2, I, 7)
-        u = self.mixture.norm.normalize(pts.reshape(len(grasps), -1, 7))  # (N, M, 7)
-        diff = u[:, :, None, :] - self.mixture.means[0].to(grasps)  # (N, M, K, 7)
+        pts = torch.stack([grasps, flipped], 1)[:, :, None, :] + self._images.to(grasps)  # (N, 2, I, D)
+        u = self.mixture.norm.normalize(pts.reshape(len(grasps), -1, self.dim))  # (N, M, D)
+        diff = u[:, :, None, :] - self.mixture.means[0].to(grasps)  # (N, M, K, D)
         z = torch.einsum("kij,nmkj->nmki", self._inv_tril.to(grasps), diff)
         log_n = self._log_norm.to(grasps) - 0.5 * z.square().sum(-1)  # (N, M, K)
         return torch.logsumexp(log_n.reshape(len(grasps), -1), dim=-1)

@@ -26,6 +26,7 @@ from torch import Tensor
 
 from jointpnp_cli.config.schema.planning import PlanningConfig
 from jointpnp_cli.geometry import euler_to_matrix_t, invert_transform, transform_points_t
+from jointpnp_cli.grasp.config_space import POSE_DIM
 from jointpnp_cli.planning.costs import task_cost
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.problem import PlanScene, grasp_vector
@@ -67,9 +68,11 @@ def wrist_reachable(palm: Tensor, hand: HandGeometry, slack: float = 0.005) -> T
 
 
 def _draw(scorer: GraspScorer, scene: PlanScene, n: int, component: int, generator: torch.Generator) -> Tensor:
-    """``(≤n, 7)`` grasps of one MDN component, outside the object box and above the table."""
+    """``(≤n, D)`` grasps of one MDN component, outside the object box and above the table (D = 6, or 7 with
+    the preshape, clamped to [0, π/2])."""
     g = scorer.mixture.sample(n, generator, component=component)[0].to(scene.object_pose)
-    g[:, 6] = g[:, 6].clamp(0.0, math.pi / 2)
+    if g.shape[1] > POSE_DIM:
+        g[:, POSE_DIM] = g[:, POSE_DIM].clamp(0.0, math.pi / 2)
     half = scene.object_pose.new_tensor(scene.object_dims) / 2
     inside = (g[:, :3].abs() < half).all(-1)
     return g[~inside & (g[:, 2] > -scene.rest_height)]
@@ -97,7 +100,7 @@ def sample_grasps(
             ok = wrist_reachable(palm, hand)
             if ok.any():
                 ik = kin.ik(palm[ok], n_seeds=cfg.ik_seeds, generator=generator)
-                kept[k].append((ik.q[ik.success], g[ok][ik.success, 6]))
+                kept[k].append((ik.q[ik.success], _preshape_of(g[ok][ik.success])))
         if sum(len(q) for mode in kept for q, _ in mode) >= wanted:
             break
     like = scene.object_pose
@@ -111,8 +114,13 @@ def sample_grasps(
     return GraspSamples(*(torch.cat(t) for t in zip(*(_fields(p) for p in parts), strict=True)))
 
 
+def _preshape_of(g: Tensor) -> Tensor:
+    """The preshape ``(N,)`` of grasps ``(N, D)`` (zeros for 6-D grasps: a hand without one)."""
+    return g[:, POSE_DIM] if g.shape[1] > POSE_DIM else g.new_zeros(len(g))
+
+
 def _palm_matrices(g: Tensor) -> Tensor:
-    """Palm-in-object transforms ``(N, 4, 4)`` of 7-D grasps ``(N, 7)``."""
+    """Palm-in-object transforms ``(N, 4, 4)`` of grasps ``(N, D)``."""
     out = torch.eye(4, dtype=g.dtype, device=g.device).repeat(len(g), 1, 1)
     out[:, :3, :3], out[:, :3, 3] = euler_to_matrix_t(g[:, 3:6]), g[:, :3]
     return out

@@ -220,3 +220,20 @@ def test_a_checkpoint_of_another_robot_is_an_input_error_naming_robot(tmp_path: 
     problems = checkpoint_problems(compose([f"grasp.model.checkpoint={theirs}"]))
     assert [(p.field, p.got) for p in problems] == [("robot", "iiwa7_reflex")]
     assert "panda" in problems[0].expected
+
+
+def test_a_hand_without_preshape_has_a_six_d_model(tmp_path: Path) -> None:
+    """The parallel gripper's grasps are the palm pose alone: the model, its prior and its checkpoint are 6-D."""
+    torch.manual_seed(0)
+    model = GraspModel(SMALL, 6).eval()
+    model.norm.fit(_grasps(500, seed=7)[:, :6])
+    voxels, dims = _views(2)
+    code = model.double().condition(voxels, dims.double())
+    grasps = _grasps(4, dtype=torch.float64)[:, :6].requires_grad_(True)
+    index = torch.tensor([0, 1, 0, 1])
+    assert torch.autograd.gradcheck(lambda g: model.cost(code.take(index), g), (grasps,), eps=1e-6, atol=1e-5)
+    assert code.mixture.sample(5)[0].shape == (5, 6)
+    loaded = load_checkpoint(save_checkpoint(model.float(), tmp_path / "six.pt", robot="panda"))
+    assert loaded.norm.dim == 6 and loaded.prior.mixture_head is not None
+    with pytest.raises(RuntimeError):
+        loaded.cost(loaded.condition(voxels, dims), _grasps(2))  # a 7-D grasp does not fit
