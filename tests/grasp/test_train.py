@@ -203,10 +203,15 @@ def test_skip_data_without_data_exits_2_naming_the_folder(tmp_path: Path) -> Non
 
 @pytest.mark.slow
 @pytest.mark.sim
-def test_train_grasp_quick_end_to_end(tmp_path: Path) -> None:
-    result = CliRunner().invoke(app, ["train-grasp", "--quick", "--out", str(tmp_path), "--workers", "2"])
+@pytest.mark.parametrize(("robot", "name", "dim"), [("iiwa7_reflex", "grasp_voxel", 7), ("panda", "grasp_voxel_panda", 6)])
+def test_train_grasp_quick_end_to_end(tmp_path: Path, robot: str, name: str, dim: int) -> None:
+    """The whole `pnp train-grasp` for each robot: its floating hand's grasps, a model of its grasp size, a
+    checkpoint named after it that records it."""
+    args = ["train-grasp", "--quick", "--out", str(tmp_path), "--workers", "2", f"robot={robot}"]
+    result = CliRunner().invoke(app, args)
     assert result.exit_code == 0, result.output
-    report = json.loads((tmp_path / "grasp_voxel.json").read_text())
+    report = json.loads((tmp_path / f"{name}.json").read_text())
+    assert report["robot"] == robot
     for key in (
         "n_grasps",
         "n_train_objects",
@@ -225,6 +230,6 @@ def test_train_grasp_quick_end_to_end(tmp_path: Path) -> None:
     check = report["physics_check"]
     assert check["n_trials_per_method"] + check["skipped_views"] == 1
     assert len(check["trials"]) == 2 * check["n_trials_per_method"]
-    model = load_checkpoint(tmp_path / "grasp_voxel.pt")
-    assert model.cfg.channels == [4, 8, 8]
+    model = load_checkpoint(tmp_path / f"{name}.pt")
+    assert model.cfg.channels == [4, 8, 8] and model.norm.dim == dim
     assert (tmp_path / "grasp_data" / "train").is_dir()
