@@ -141,6 +141,11 @@ def grasp_vector(palm_in_object: Tensor, preshape: Tensor, n_preshape: int = 1) 
     return torch.cat([*pose, preshape[:, None]] if n_preshape else pose, -1)
 
 
+def fixed_grasp_of(x: np.ndarray, n: int, n_preshape: int) -> tuple[np.ndarray, float]:
+    """(q_grasp, preshape) of a whole decision vector ``x`` of an ``n``-dof arm (preshape 0 without one)."""
+    return x[n : 2 * n], float(x[2 * n]) if n_preshape else 0.0
+
+
 def grasp_columns(q_grasp: Tensor, preshape: Tensor, n_preshape: int) -> Tensor:
     """Decision-vector rows ``[q_grasp | preshape]`` ``(G, dof + n_preshape)`` of ``(G, dof)`` and ``(G,)``."""
     return torch.cat([q_grasp, preshape[:, None]], 1) if n_preshape else q_grasp

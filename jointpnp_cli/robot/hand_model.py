@@ -5,10 +5,11 @@ robot config's ``hand.geometry``:
   move with the preshape), built from the constants its URDF is written from;
 * ``urdf`` (any other hand, e.g. a parallel gripper): derived from the URDF's collision shapes. Palm points on
   every hand link that no closing joint moves; per closing joint, its finger links' points at positions from
-  ``open_target`` to ``close_target`` (the swept closing volume; they do not move with a preshape); wrist spheres
-  around the last arm link (rigid with the palm) and the one before it (turning about the last joint's axis, so
-  the sphere is centred on that axis); the reach — the wrist centre's distance range from the shoulder (the second
-  arm link's origin) — from the arm's forward kinematics over random configurations.
+  ``open_target`` to ``close_target`` (the swept closing volume; they do not move with a preshape); a wrist sphere
+  around the last arm link (rigid with the palm; the links before it turn with the last joint, and a sphere about
+  its axis that covered the Panda's offset link 6 would need a 0.14 m radius, which no placement in clutter
+  clears: the motion checker collides them exactly); the reach — that sphere's centre's distance range from the
+  shoulder (the second arm link's origin) — from the arm's forward kinematics over random configurations.
 """
 
 from __future__ import annotations
@@ -52,7 +53,7 @@ def _urdf_geometry(spec: RobotSpec, palm_spacing: float, shell_spacing: float, f
     fingers = set(spec.hand.finger_links)
     palm = [_in(to_palm @ frames[link], link_collision_points(spec.urdf, link, shell_spacing))
             for link in spec.hand.links if link not in fingers]  # fmt: skip
-    sweeps = [_sweep(spec, k, frames, to_palm, finger_spacing) for k in range(len(spec.hand.closing))]
+    sweeps = [_open_finger(spec, k, frames, to_palm, finger_spacing) for k in range(len(spec.hand.closing))]
     n = max(len(s) for s in sweeps)
     rest = np.stack([np.concatenate([s, np.repeat(s[-1:], n - len(s), 0)]) for s in sweeps])
     centres, radii = _wrist_spheres(spec, frames, to_palm, shell_spacing)
@@ -61,7 +62,7 @@ def _urdf_geometry(spec: RobotSpec, palm_spacing: float, shell_spacing: float, f
     return {
         "palm": np.concatenate(palm), "pivots": np.zeros((len(sweeps), 3)), "axes": np.zeros((len(sweeps), 3)),
         "rest": rest, "sphere_centres": centres, "sphere_radii": radii,
-        "sphere_names": tuple(spec.arm_links[-2:][::-1]), "sweep": (control.open_target, control.close_target),
+        "sphere_names": (spec.arm_links[-1],), "sweep": (control.open_target, control.open_target),
         "shoulder": shoulder, "wrist_span": span,
     }  # fmt: skip
 
@@ -70,26 +71,21 @@ def _in(pose: np.ndarray, points: np.ndarray) -> np.ndarray:
     return points @ pose[:3, :3].T + pose[:3, 3]
 
 
-def _sweep(spec: RobotSpec, k: int, frames: dict[str, np.ndarray], to_palm: np.ndarray, spacing: float) -> np.ndarray:
-    """Closing joint ``k``'s finger links at positions from open to closed (palm frame)."""
+def _open_finger(
+    spec: RobotSpec, k: int, frames: dict[str, np.ndarray], to_palm: np.ndarray, spacing: float
+) -> np.ndarray:
+    """Closing joint ``k``'s finger links at ``open_target`` (palm frame)."""
     joint = spec.hand.closing[k].name
     kind, axis = urdf_motions(spec.urdf)[joint]
     child = urdf_tree(spec.urdf).child[joint]
-    local = {link: link_collision_points(spec.urdf, link, spacing) for link in spec.hand.fingers[k]}
-    reach = max((np.linalg.norm(_in(invert_transform(frames[child]) @ frames[link], p), axis=1).max(initial=0.0)
-                 for link, p in local.items()), default=0.0)  # fmt: skip
-    lo, hi = spec.hand.control.open_target, spec.hand.control.close_target
-    travel = abs(hi - lo) * (1.0 if kind == "prismatic" else reach)
-    out = []
-    for q in np.linspace(lo, hi, max(2, math.ceil(travel / spacing) + 1)):
-        motion = np.eye(4)
-        if kind == "prismatic":
-            motion[:3, 3] = axis * q
-        else:
-            motion[:3, :3] = _rotation(axis, float(q))
-        moved = frames[child] @ motion @ invert_transform(frames[child])
-        out += [_in(to_palm @ moved @ frames[link], p) for link, p in local.items()]
-    return np.concatenate(out)
+    q, motion = spec.hand.control.open_target, np.eye(4)
+    if kind == "prismatic":
+        motion[:3, 3] = axis * q
+    else:
+        motion[:3, :3] = _rotation(axis, q)
+    moved = frames[child] @ motion @ invert_transform(frames[child])
+    return np.concatenate([_in(to_palm @ moved @ frames[link], link_collision_points(spec.urdf, link, spacing))
+                           for link in spec.hand.fingers[k]])  # fmt: skip
 
 
 def _rotation(axis: np.ndarray, angle: float) -> np.ndarray:
@@ -100,18 +96,10 @@ def _rotation(axis: np.ndarray, angle: float) -> np.ndarray:
 def _wrist_spheres(
     spec: RobotSpec, frames: dict[str, np.ndarray], to_palm: np.ndarray, spacing: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Spheres (palm frame) around the last arm link and, centred on the last joint's axis, the one before it."""
-    last, before = spec.arm_links[-1], spec.arm_links[-2]
-    rigid = _in(to_palm @ frames[last], link_collision_points(spec.urdf, last, spacing))
-    centre_a = (rigid.min(0) + rigid.max(0)) / 2
-    turning = _in(to_palm @ frames[before], link_collision_points(spec.urdf, before, spacing))
-    axis_pose = to_palm @ frames[last]  # the last joint's frame (its child link's at q = 0)
-    axis = urdf_motions(spec.urdf)[spec.arm[-1].name][1]
-    direction, origin = axis_pose[:3, :3] @ axis, axis_pose[:3, 3]
-    centre_b = origin + direction * float(np.mean((turning - origin) @ direction))
-    centres = np.stack([centre_a, centre_b])
-    radii = np.array([np.linalg.norm(rigid - centre_a, axis=1).max(), np.linalg.norm(turning - centre_b, axis=1).max()])
-    return centres, radii
+    """The sphere (palm frame) around the last arm link: centre ``(1, 3)``, radius ``(1,)``."""
+    rigid = _in(to_palm @ frames[spec.arm_links[-1]], link_collision_points(spec.urdf, spec.arm_links[-1], spacing))
+    centre = (rigid.min(0) + rigid.max(0)) / 2
+    return centre[None], np.array([np.linalg.norm(rigid - centre, axis=1).max()])
 
 
 def _reach(spec: RobotSpec, wrist_in_palm: np.ndarray) -> tuple[tuple[float, float, float], tuple[float, float]]:

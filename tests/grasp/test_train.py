@@ -203,7 +203,9 @@ def test_skip_data_without_data_exits_2_naming_the_folder(tmp_path: Path) -> Non
 
 @pytest.mark.slow
 @pytest.mark.sim
-@pytest.mark.parametrize(("robot", "name", "dim"), [("iiwa7_reflex", "grasp_voxel", 7), ("panda", "grasp_voxel_panda", 6)])
+@pytest.mark.parametrize(
+    ("robot", "name", "dim"), [("iiwa7_reflex", "grasp_voxel", 7), ("panda", "grasp_voxel_panda", 6)]
+)
 def test_train_grasp_quick_end_to_end(tmp_path: Path, robot: str, name: str, dim: int) -> None:
     """The whole `pnp train-grasp` for each robot: its floating hand's grasps, a model of its grasp size, a
     checkpoint named after it that records it."""

@@ -128,15 +128,17 @@ def test_a_scripted_panda_grasp_holds_through_lift_and_transfer(panda: RobotSpec
 
 @pytest.mark.sim
 def test_hand_geometry_from_the_collision_shapes(panda: RobotSpec) -> None:
-    """The planner's Panda hand: palm points on the hand body's hull, finger sweeps from open to closed, wrist
-    spheres covering the last two links; every point is within a few mm of PyBullet's collision shapes."""
+    """The planner's Panda hand: palm points on the hand body's hull, the open fingers, a wrist sphere around
+    link 7; every palm point is within a few mm of PyBullet's collision shapes."""
     from jointpnp_cli.robot.hand_model import robot_hand_geometry
 
     geom = robot_hand_geometry(panda, 0.03, 0.04, 0.02, dtype=F64)
     assert geom.n_fingers == 2 and torch.all(geom.axes == 0)  # parallel gripper: nothing moves with a preshape
     fingers = geom.rest.reshape(-1, 3)
-    # the sweep spans the opening: finger pads from ±(0.04 + 0.026) m (open) to the centre (closed), along palm z
-    assert fingers[:, 2].max() == pytest.approx(0.066, abs=0.003) and fingers[:, 2].abs().min() < 0.003
+    # the open fingers: pads at ±0.04 m, backs at ±0.066 m along palm z (a sweep to the closed fingers would lie
+    # inside every grasped object)
+    assert fingers[:, 2].abs().max() == pytest.approx(0.066, abs=0.003)
+    assert fingers[:, 2].abs().min() == pytest.approx(0.04, abs=0.003)
     assert geom.palm[:, 0].max() <= 1e-4 and fingers[:, 0].max() == pytest.approx(0.046, abs=0.003)
     c = BulletClient(connection_mode=pybullet.DIRECT)  # not stepped: nothing moves
     try:
@@ -188,7 +190,8 @@ def test_the_planning_problem_of_a_hand_without_preshape(panda: RobotSpec, kin: 
     q_grasp = ik.q[0]
     x = torch.stack([torch.cat([torch.tensor([0.75, 0.3, 0.0, -1.8, 0.1, 2.0, 0.5], dtype=F64), q_grasp])])
     st = prob.state(x)
-    assert torch.equal(st.preshape, torch.zeros(1, dtype=F64)) and st.hand.shape[1] == hand.n_points + 2
+    assert torch.equal(st.preshape, torch.zeros(1, dtype=F64))
+    assert st.hand.shape[1] == hand.n_points + len(hand.sphere_radii)
     for name, term in prob.constraint_terms(x.clone()).items():
         xg = x.clone().requires_grad_(True)
         assert torch.autograd.gradcheck(lambda v, n=name: prob.constraint_terms(v.clone())[n], (xg,), eps=1e-6,

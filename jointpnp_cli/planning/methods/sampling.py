@@ -33,7 +33,7 @@ from jointpnp_cli.planning.methods.base import (
     report,
     verdict,
 )
-from jointpnp_cli.planning.problem import Stage, grasp_columns
+from jointpnp_cli.planning.problem import Stage, fixed_grasp_of, grasp_columns
 from jointpnp_cli.planning.solver import solve
 
 
@@ -75,9 +75,10 @@ def _refine_best(ctx: PlanContext, xs: np.ndarray, reps: list[TermReport], t_ini
     iterations = 0
     n = ctx.kin.n
     for x, rep in zip(xs, reps, strict=True):
-        lo, hi = ctx.problem(Stage.PLACE, fixed_grasp=(x[n:-1], float(x[-1]))).bounds
+        grasp = fixed_grasp_of(x, n, ctx.kin.spec.hand.n_preshape)
+        lo, hi = ctx.problem(Stage.PLACE, fixed_grasp=grasp).bounds
         box = (np.maximum(lo, x[:n] - pl.sampling_trust), np.minimum(hi, x[:n] + pl.sampling_trust))
-        prob = ctx.problem(Stage.PLACE, fixed_grasp=(x[n:-1], float(x[-1])), place_bounds=box)
+        prob = ctx.problem(Stage.PLACE, fixed_grasp=grasp, place_bounds=box)
         res = solve(prob, x[None, :n], pl.solver, str(ctx.device))
         iterations += res.outer_iterations
         pair = [(prob.full(res.x), report(ctx, prob.full(res.x))), (x, rep)]
