@@ -44,12 +44,10 @@ from jointpnp_cli.geometry import invert_transform, matrix_to_euler_t, transform
 from jointpnp_cli.mapping.scene_sdf import TablePlane
 from jointpnp_cli.planning.costs import PlacementTask, task_cost
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
+from jointpnp_cli.planning.problem_constants import ProblemConstants
 from jointpnp_cli.planning.smooth import softmin
 from jointpnp_cli.robot.hand_geometry import (
-    FINGER_1,
-    PALM,
     HandGeometry,
-    hand_labels,
     hand_points,
     wrist_span_violation,
 )
@@ -190,7 +188,10 @@ class PickPlaceProblem:
         )  # fmt: skip
         self._place_bounds = place_bounds
         self.release = release or ReleasePath.of(MotionConfig(), cfg)
-        self._offsets = self._point_offsets()
+        rel = self.release
+        self._const = ProblemConstants.of(scene.object_pose, scene.object_dims, hand, cfg,
+                                          (rel.preplace, rel.retract, rel.samples))  # fmt: skip
+        self._offsets = self._const.offsets
         self._tables = TablesField(scene.tables, scene.object_pose)
         self._cache: tuple[Tensor, _State, int] | None = None
 
@@ -240,9 +241,9 @@ class PickPlaceProblem:
         palms = self.kin.fk(q_grasp[:n_grasp] if q_place is None else torch.cat([q_grasp[:n_grasp], q_place]))
         palm_grasp = palms[:n_grasp].expand(len(x), 4, 4)
         palm_place = None if q_place is None else palms[n_grasp:]
-        palm_in_obj = invert_transform(self.scene.object_pose) @ palm_grasp
+        palm_in_obj = self._const.object_inverse @ palm_grasp
         obj = None if palm_place is None else object_at_place(palm_place, palm_grasp, self.scene.object_pose)
-        spheres = self.hand.sphere_centres.to(x).expand(len(x), -1, 3)
+        spheres = self._const.spheres.expand(len(x), -1, 3)
         pts = torch.cat([hand_points(preshape, self.hand), spheres], dim=1)
         st = _State(palm_grasp, palm_place, preshape, palm_in_obj, obj, pts)
         self._cache = (x, st, x._version)
@@ -294,32 +295,14 @@ class PickPlaceProblem:
 
     def _lifted(self, palm: Tensor) -> Tensor:
         """The palm poses ``(B, 4, 4)`` raised by the release path's ``preplace`` (the descent's start)."""
-        up = torch.zeros_like(palm)
-        up[:, 2, 3] = self.release.preplace
-        return palm + up
+        return palm + self._const.lift
 
     def _retract(self, palm: Tensor, hand: Tensor) -> tuple[Tensor, Tensor]:
         """The hand points ``(B, S·N, 3)`` (world) at ``S`` points of the retract back along palm −x, and their
         offsets (radius + release_clearance)."""
-        rel = self.release
-        steps = torch.linspace(rel.retract / rel.samples, rel.retract, rel.samples, dtype=hand.dtype,
-                               device=hand.device)  # fmt: skip
-        back = hand[:, None] - steps[None, :, None, None] * hand.new_tensor([1.0, 0.0, 0.0])
+        back = hand[:, None] - self._const.retract_steps
         points = transform_points_t(palm, back.reshape(len(hand), -1, 3))
-        return points, self._offsets["release"].repeat(rel.samples)
-
-    def _point_offsets(self) -> dict[str, Tensor]:
-        """Per hand point (palm, fingers, then wrist spheres) the amount ``r + margin`` each clearance needs."""
-        cfg, labels = self.cfg, hand_labels(self.hand).to(self.device)
-        radii = torch.cat([torch.zeros(len(labels), dtype=self.dtype, device=self.device),
-                           self.hand.sphere_radii.to(self.dtype)])  # fmt: skip
-        k = len(self.hand.sphere_radii)
-        shell = torch.cat([labels == PALM, torch.ones(k, dtype=torch.bool, device=self.device)])
-        fingers = torch.cat([labels >= FINGER_1, torch.zeros(k, dtype=torch.bool, device=self.device)])
-        table = torch.where(shell, radii + cfg.table_clearance, radii + cfg.finger_table_clearance)
-        return {"shell": shell, "fingers": fingers, "palm": radii + cfg.palm_clearance, "table": table,
-                "finger": radii + cfg.finger_clearance, "clutter": radii + cfg.clutter_clearance,
-                "hand": radii + cfg.hand_clearance, "release": radii + cfg.release_clearance}  # fmt: skip
+        return points, self._offsets["retract"]
 
     def _clearances(self, field: Field, parts: dict[str, tuple[Tensor | None, Tensor | float]]) -> Terms:
         """One query of ``field`` for several point sets ``name: (points (B, N_k, 3) or None, offset (N_k,) or a
@@ -331,21 +314,18 @@ class PickPlaceProblem:
         tau = self.cfg.temperature
         pts = [p for p, _ in live.values() if p is not None]
         value, _ = field.query(torch.cat(pts, dim=1), tau)
-        out, start = {}, 0
-        for name, (p, offset) in live.items():
-            assert p is not None
-            part = value[:, start : start + p.shape[1]]
-            start += p.shape[1]
-            out[name] = -softmin(part - offset, tau, dim=1)[:, None]
-        return out
+        per_set = value.split([p.shape[1] for p in pts], dim=1)
+        offsets = [offset for _, offset in live.values()]
+        triples = zip(live, per_set, offsets, strict=True)
+        return {name: -softmin(v - off, tau, dim=1)[:, None] for name, v, off in triples}
 
     def _hand_object(self, hand: Tensor) -> Terms:
         """At grasp: palm shell + wrist spheres ≥ palm_clearance from the pick object, fingers not inside it."""
         off, tau = self._offsets, self.cfg.temperature
         value, _ = self.scene.pick_field.query(hand, tau)
         return {
-            "grasp_palm": -softmin((value - off["palm"])[:, off["shell"]], tau, dim=1)[:, None],
-            "grasp_fingers": -softmin((value - off["finger"])[:, off["fingers"]], tau, dim=1)[:, None],
+            "grasp_palm": -softmin(value.index_select(1, off["shell"]) - off["palm"], tau, dim=1)[:, None],
+            "grasp_fingers": -softmin(value.index_select(1, off["fingers"]) - off["finger"], tau, dim=1)[:, None],
         }
 
     def _placement(self, obj: Tensor) -> Terms:
@@ -364,9 +344,7 @@ class PickPlaceProblem:
 
     def _region(self, obj: Tensor) -> Tensor:
         """``(B, 16)``: the 4 bottom corners of the object box inside the region, g = bound violations (m)."""
-        dx, dy, dz = self.scene.object_dims
-        corners = obj.new_tensor([[sx * dx / 2, sy * dy / 2, -dz / 2] for sx in (-1, 1) for sy in (-1, 1)])
-        return self._inside_region(transform_points_t(obj, corners)[..., :2]).reshape(len(obj), -1)
+        return self._inside_region(transform_points_t(obj, self._const.corners)[..., :2]).reshape(len(obj), -1)
 
     def _centre_region(self, obj: Tensor) -> Tensor:
         """``(B, 4)``: the object's centre inside the region (for a stack: the support's centre ± its tolerance)."""
