@@ -52,13 +52,15 @@ def make_transform(position: ArrayLike, quat: ArrayLike = (0.0, 0.0, 0.0, 1.0)) 
 
 
 def invert_transform(T: ArrayT) -> ArrayT:
-    """Inverse of rigid transforms (…, 4, 4), numpy arrays or torch tensors, without a general matrix inverse."""
-    out = torch.zeros_like(T) if isinstance(T, torch.Tensor) else np.zeros_like(T)
+    """Inverse of rigid transforms (…, 4, 4), numpy arrays or torch tensors, without a general matrix inverse
+    (assembled by concatenation: no in-place writes, so a torch inverse has no CopySlices autograd nodes)."""
     rot_t = T[..., :3, :3].swapaxes(-1, -2)
-    out[..., :3, :3] = rot_t
-    out[..., :3, 3] = -(rot_t @ T[..., :3, 3:4])[..., 0]
-    out[..., 3, 3] = 1.0
-    return out
+    top = [rot_t, -(rot_t @ T[..., :3, 3:4])]
+    if isinstance(T, torch.Tensor):
+        bottom = T.new_tensor([0.0, 0.0, 0.0, 1.0]).expand(*T.shape[:-2], 1, 4)
+        return torch.cat([torch.cat(top, -1), bottom], -2)
+    row = np.broadcast_to(np.array([0.0, 0.0, 0.0, 1.0], dtype=T.dtype), (*T.shape[:-2], 1, 4))
+    return np.concatenate([np.concatenate(top, -1), row], -2)
 
 
 def transform_points(T: np.ndarray, points: np.ndarray) -> np.ndarray:
@@ -104,9 +106,12 @@ def matrix_to_euler_t(rot: torch.Tensor) -> torch.Tensor:
     """Fixed-axis XYZ angles ``(..., 3)`` of rotations ``(..., 3, 3)`` (R = Rz(yaw)·Ry(pitch)·Rx(roll)), the branch
     pitch ∈ [−π/2, π/2] (scipy's ``as_euler("xyz")``); differentiable except exactly at pitch = ±π/2 (straight
     down or up), where roll and yaw are not separately defined. atan2 of the pitch keeps full precision near it."""
-    roll = torch.atan2(rot[..., 2, 1], rot[..., 2, 2])
-    pitch = torch.atan2(-rot[..., 2, 0], torch.hypot(rot[..., 0, 0], rot[..., 1, 0]))
-    yaw = torch.atan2(rot[..., 1, 0], rot[..., 0, 0])
+    row0, row1, row2 = rot.unbind(-2)
+    r00, r10 = row0[..., 0], row1[..., 0]
+    r20, r21, r22 = row2.unbind(-1)
+    roll = torch.atan2(r21, r22)
+    pitch = torch.atan2(-r20, torch.hypot(r00, r10))
+    yaw = torch.atan2(r10, r00)
     return torch.stack([roll, pitch, yaw], dim=-1)
 
 
@@ -114,10 +119,10 @@ def euler_to_matrix_t(rpy: torch.Tensor) -> torch.Tensor:
     """Rotation matrices (…, 3, 3) of fixed-axis XYZ angles (…, 3); differentiable."""
     r, p, y = rpy.unbind(-1)
     cr, sr, cp, sp, cy, sy = r.cos(), r.sin(), p.cos(), p.sin(), y.cos(), y.sin()
-    row0 = torch.stack([cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr], -1)
-    row1 = torch.stack([sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr], -1)
-    row2 = torch.stack([-sp, cp * sr, cp * cr], -1)
-    return torch.stack([row0, row1, row2], -2)
+    row0 = [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr]
+    row1 = [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr]
+    row2 = [-sp, cp * sr, cp * cr]
+    return torch.stack([*row0, *row1, *row2], -1).unflatten(-1, (3, 3))
 
 
 def rotation_angle_t(rot_a: torch.Tensor, rot_b: torch.Tensor) -> torch.Tensor:
@@ -129,4 +134,5 @@ def rotation_angle_t(rot_a: torch.Tensor, rot_b: torch.Tensor) -> torch.Tensor:
 
 def transform_points_t(T: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
     """Apply transforms (…, 4, 4) to points (…, N, 3)."""
-    return points @ T[..., :3, :3].transpose(-1, -2) + T[..., None, :3, 3]
+    rot, trans = T[..., :3, :].split([3, 1], dim=-1)
+    return points @ rot.transpose(-1, -2) + trans.transpose(-1, -2)

@@ -30,8 +30,11 @@ class GraspScorer:
         images = torch.zeros(len(turns) ** 2, self.dim, dtype=mix.means.dtype, device=mix.means.device)
         images[:, 3], images[:, 5] = turns.repeat_interleave(len(turns)), turns.repeat(len(turns))
         self._images = images  # (25, D): 2π turns of roll and yaw
-        self._flip = torch.zeros(self.dim, dtype=mix.means.dtype, device=mix.means.device)
-        self._flip[3] = self._flip[5] = math.pi
+        # the second representation (roll + π, π − pitch, yaw + π) as flip_shift + grasp·flip_sign (exact: ±1)
+        self._flip_sign = torch.ones(self.dim, dtype=mix.means.dtype, device=mix.means.device)
+        self._flip_sign[4] = -1.0
+        self._flip_shift = torch.zeros_like(self._flip_sign)
+        self._flip_shift[3:6] = math.pi
         self._inv_tril = torch.linalg.inv(mix.scale_tril[0]).detach()  # (K, D, D)
         self._log_norm = (
             mix.log_weights[0]
@@ -66,8 +69,7 @@ class GraspScorer:
         both representations and the 2π images of roll and yaw (k = −2 … 2), the density is smooth across the
         seams (a plain wrap would jump there and stall L-BFGS-B line searches); only the gimbal (pitch = ±π/2,
         a palm straight down) stays singular, as in any Euler chart."""
-        flipped = grasps + self._flip.to(grasps)
-        flipped = torch.cat([flipped[:, :4], math.pi - grasps[:, 4:5], flipped[:, 5:]], dim=1)
+        flipped = torch.addcmul(self._flip_shift.to(grasps), grasps, self._flip_sign.to(grasps))
         pts = torch.stack([grasps, flipped], 1)[:, :, None, :] + self._images.to(grasps)  # (N, 2, I, D)
         u = self.mixture.norm.normalize(pts.reshape(len(grasps), -1, self.dim))  # (N, M, D)
         diff = u[:, :, None, :] - self.mixture.means[0].to(grasps)  # (N, M, K, D)

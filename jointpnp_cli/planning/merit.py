@@ -83,10 +83,17 @@ def _rows(values: list[np.ndarray | None], like: torch.Tensor) -> torch.Tensor:
 def terms_at(problem: Problem, x: torch.Tensor) -> tuple[Terms, Terms, Terms]:
     """The three term dicts at ``x (B, n)``, each value reshaped to ``(B,)`` (costs) or ``(B, m)``."""
     b = x.shape[0]
-    costs = {k: v.reshape(b) for k, v in problem.cost_terms(x).items()}
-    cons = {k: v.reshape(b, -1) for k, v in problem.constraint_terms(x).items()}
-    eqs = {k: v.reshape(b, -1) for k, v in problem.equality_terms(x).items()}
+    costs = {k: _shaped(v, (b,)) for k, v in problem.cost_terms(x).items()}
+    cons = {k: _shaped(v, (b, -1)) for k, v in problem.constraint_terms(x).items()}
+    eqs = {k: _shaped(v, (b, -1)) for k, v in problem.equality_terms(x).items()}
     return costs, cons, eqs
+
+
+def _shaped(v: torch.Tensor, shape: tuple[int, ...]) -> torch.Tensor:
+    """``v`` reshaped to ``shape`` (``(B,)`` or ``(B, -1)``); ``v`` itself where it has that shape already (a
+    reshape to the same shape would still add an autograd node)."""
+    same = v.dim() == len(shape) and v.shape[0] == shape[0]
+    return v if same else v.reshape(shape)
 
 
 def _sum(terms: Terms, x: torch.Tensor) -> torch.Tensor:

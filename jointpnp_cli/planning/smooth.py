@@ -23,7 +23,7 @@ def softmin(values: torch.Tensor, temperature: float, dim: int = -1) -> torch.Te
         raise ValueError(f"temperature must be ≥ 0, got {temperature}")
     if temperature == 0:
         return values.amin(dim=dim)
-    return -temperature * torch.logsumexp(-values / temperature, dim=dim)
+    return -temperature * torch.logsumexp(values / -temperature, dim=dim)  # v/(−τ) ≡ −v/τ bit for bit, one op less
 
 
 def softmax(values: torch.Tensor, temperature: float, dim: int = -1) -> torch.Tensor:
