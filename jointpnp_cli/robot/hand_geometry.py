@@ -212,7 +212,7 @@ def _swivel_rotations(phi: torch.Tensor, axes: torch.Tensor) -> torch.Tensor:
     zero = torch.zeros_like(axes[:, 0])
     ax, ay, az = axes.unbind(-1)
     k = torch.stack([zero, -az, ay, az, zero, -ax, -ay, ax, zero], -1).view(-1, 3, 3)
-    s, c = phi.sin()[..., None, None, None], phi.cos()[..., None, None, None]
+    s, c = phi.sin().reshape(*phi.shape, 1, 1, 1), phi.cos().reshape(*phi.shape, 1, 1, 1)
     eye = torch.eye(3, dtype=axes.dtype, device=axes.device)
     return eye + s * k + (1 - c) * (k @ k)
 

@@ -127,10 +127,11 @@ class ArmKinematics:
         flat = q.reshape(-1, self.n).to(p0)
         s, c = flat.sin()[..., None, None], flat.cos()[..., None, None]
         a = torch.addcmul(torch.addcmul(p0, s, p1), 1.0 - c, p2)  # (N, 7, 4, 4)
-        a = torch.cat([a, tail.expand(len(a), 1, 4, 4)], 1)  # (N, 8, 4, 4): the product in 3 halvings
-        while a.shape[1] > 1:
-            a = a[:, 0::2] @ a[:, 1::2]
-        return a[:, 0].reshape(*q.shape[:-1], 4, 4)
+        a = torch.cat([a, tail.expand(len(a), 1, 4, 4)], 1).view(-1, 4, 4)  # (N·8, 4, 4): the product in 3 halvings
+        while len(a) > len(flat):
+            lhs, rhs = a.view(-1, 2, 4, 4).unbind(1)  # the pairs (0·1, 2·3, …) of each row's factors
+            a = torch.bmm(lhs, rhs)
+        return a.reshape(*q.shape[:-1], 4, 4)
 
     def fk_flange(self, q: Tensor) -> Tensor:
         """Flange pose ``[..., 4, 4]`` in the base/world frame for ``q`` [..., 7] rad."""
