@@ -133,6 +133,9 @@ def rotation_angle_t(rot_a: torch.Tensor, rot_b: torch.Tensor) -> torch.Tensor:
 
 
 def transform_points_t(T: torch.Tensor, points: torch.Tensor) -> torch.Tensor:
-    """Apply transforms (…, 4, 4) to points (…, N, 3)."""
+    """Apply transforms (…, 4, 4) to points (…, N, 3) (a batch ``(B, 4, 4)`` with one set ``(B, N, 3)`` each: one
+    plain ``bmm``, which is what the broadcasting matmul computes, without its expand and reshape steps)."""
     rot, trans = T[..., :3, :].split([3, 1], dim=-1)
+    if T.dim() == 3 and points.shape[:-2] == T.shape[:1]:
+        return torch.bmm(points, rot.transpose(-1, -2)) + trans.transpose(-1, -2)
     return points @ rot.transpose(-1, -2) + trans.transpose(-1, -2)

@@ -45,7 +45,7 @@ from jointpnp_cli.mapping.scene_sdf import TablePlane
 from jointpnp_cli.planning.costs import PlacementTask, task_cost
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.problem_constants import ProblemConstants
-from jointpnp_cli.planning.smooth import softmin
+from jointpnp_cli.planning.smooth import softmin, softmin_violation
 from jointpnp_cli.robot.hand_geometry import (
     HandGeometry,
     hand_points,
@@ -317,15 +317,15 @@ class PickPlaceProblem:
         per_set = value.split([p.shape[1] for p in pts], dim=1)
         offsets = [offset for _, offset in live.values()]
         triples = zip(live, per_set, offsets, strict=True)
-        return {name: -softmin(v - off, tau, dim=1)[:, None] for name, v, off in triples}
+        return {name: softmin_violation(v - off, tau, dim=1) for name, v, off in triples}
 
     def _hand_object(self, hand: Tensor) -> Terms:
         """At grasp: palm shell + wrist spheres ≥ palm_clearance from the pick object, fingers not inside it."""
         off, tau = self._offsets, self.cfg.temperature
         value, _ = self.scene.pick_field.query(hand, tau)
         return {
-            "grasp_palm": -softmin(value.index_select(1, off["shell"]) - off["palm"], tau, dim=1)[:, None],
-            "grasp_fingers": -softmin(value.index_select(1, off["fingers"]) - off["finger"], tau, dim=1)[:, None],
+            "grasp_palm": softmin_violation(value.index_select(1, off["shell"]) - off["palm"], tau, dim=1),
+            "grasp_fingers": softmin_violation(value.index_select(1, off["fingers"]) - off["finger"], tau, dim=1),
         }
 
     def _placement(self, obj: Tensor) -> Terms:
@@ -352,8 +352,8 @@ class PickPlaceProblem:
 
     def _inside_region(self, xy: Tensor) -> Tensor:
         """Bound violations ``(..., 4)`` (m) of points ``(..., 2)`` against the region."""
-        x0, x1, y0, y1 = self.scene.region
-        return torch.stack([x0 - xy[..., 0], xy[..., 0] - x1, y0 - xy[..., 1], xy[..., 1] - y1], dim=-1)
+        (x0, x1, y0, y1), (x, y) = self.scene.region, xy.unbind(-1)
+        return torch.stack([x0 - x, x - x1, y0 - y, y - y1], dim=-1)
 
     def _height(self, obj: Tensor, rest: Tensor) -> Tensor:
         """``(B, 2)``: rest ≤ z − place_top ≤ rest + rest_band, ``rest (B,)`` the centre's resting height (m)."""

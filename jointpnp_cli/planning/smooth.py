@@ -19,11 +19,25 @@ def softmin(values: torch.Tensor, temperature: float, dim: int = -1) -> torch.Te
     ``temperature`` τ ≥ 0 is in the units of ``values`` (e.g. m for signed distances); 0 is the hard minimum.
     The result has ``dim`` removed. Gradient w.r.t. ``values``: ``softmax(−v/τ)`` along ``dim`` (sums to 1).
     """
-    if temperature < 0:
-        raise ValueError(f"temperature must be ≥ 0, got {temperature}")
+    _check(temperature)
     if temperature == 0:
         return values.amin(dim=dim)
     return -temperature * torch.logsumexp(values / -temperature, dim=dim)  # v/(−τ) ≡ −v/τ bit for bit, one op less
+
+
+def softmin_violation(values: torch.Tensor, temperature: float, dim: int = -1) -> torch.Tensor:
+    """``−softmin(values, τ)`` along ``dim``, which is kept (size 1): the constraint ``g ≤ 0`` of "every value
+    ≥ 0" (same units as ``values``). ``τ·logsumexp(v/(−τ))`` is bit for bit the negated :func:`softmin` (the
+    roundings of ±τ·x are symmetric), in fewer ops."""
+    _check(temperature)
+    if temperature == 0:
+        return -values.amin(dim=dim, keepdim=True)
+    return temperature * torch.logsumexp(values / -temperature, dim=dim, keepdim=True)
+
+
+def _check(temperature: float) -> None:
+    if temperature < 0:
+        raise ValueError(f"temperature must be ≥ 0, got {temperature}")
 
 
 def softmax(values: torch.Tensor, temperature: float, dim: int = -1) -> torch.Tensor:
