@@ -13,7 +13,7 @@ import torch
 from jointpnp_cli.geometry import euler_to_matrix_t
 from jointpnp_cli.planning.costs import PlacementTask, from_request, likelihood, task_cost
 from jointpnp_cli.planning.request import PlanRequest
-from jointpnp_cli.planning.smooth import softmax, softmin
+from jointpnp_cli.planning.smooth import softmax, softmin, softmin_violation
 from jointpnp_cli.planning.solver import FunctionProblem, solve
 from jointpnp_cli.scene.spec import load_scene
 
@@ -198,3 +198,15 @@ def test_smooth_helpers_bound_the_hard_ones() -> None:
     vv = v.clone().requires_grad_(True)
     (w,) = torch.autograd.grad(softmin(vv, tau).sum(), vv)
     assert float(w.sum()) == pytest.approx(1.0) and int((w > 0.1).sum()) >= 2  # the gradient reaches several points
+
+
+@pytest.mark.parametrize("tau", [0.0, 0.005])
+def test_softmin_violation_is_the_negated_softmin_bit_for_bit(tau: float) -> None:
+    v = torch.tensor([[0.03, -0.01, 0.02, 0.01], [0.2, 0.1, -0.3, 0.0]], dtype=F64, requires_grad=True)
+    g = softmin_violation(v, tau, dim=1)
+    ref = -softmin(v, tau, dim=1)[:, None]
+    assert g.shape == (2, 1) and torch.equal(g, ref)
+    w = torch.tensor([[1.3], [-0.7]], dtype=F64)
+    (dg,) = torch.autograd.grad((g * w).sum(), v)
+    (dref,) = torch.autograd.grad((ref * w).sum(), v)
+    assert torch.equal(dg, dref)

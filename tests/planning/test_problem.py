@@ -266,3 +266,14 @@ def test_the_descent_must_start_within_reach(kin: ArmKinematics, x0: torch.Tenso
         prob = PickPlaceProblem(make_scene(), make_scorer(), kin, make_hand(), cfg, Stage.JOINT, release=release)
         g = prob.constraint_terms(x0.clone())["place_preplace"]
         assert bool((g <= 0).all()) is feasible, (height, g)
+
+
+def test_invert_transform_numpy_and_torch_batches() -> None:
+    """The rigid inverse of one numpy transform and of a torch batch (both the inverse, the same numbers)."""
+    rng = np.random.default_rng(3)
+    T = np.zeros((5, 4, 4))
+    T[:, :3, :3], T[:, :3, 3], T[:, 3, 3] = Rotation.random(5, random_state=3).as_matrix(), rng.normal(size=(5, 3)), 1
+    inv = invert_transform(torch.as_tensor(T))
+    assert inv.shape == (5, 4, 4) and torch.allclose(inv @ torch.as_tensor(T), torch.eye(4, dtype=inv.dtype))
+    one = invert_transform(T[2])
+    assert one.shape == (4, 4) and one.flags.writeable and np.array_equal(one, inv[2].numpy())
