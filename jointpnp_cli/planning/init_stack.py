@@ -16,7 +16,8 @@ from torch import Tensor
 from jointpnp_cli.config.schema.planning import PlanningConfig
 from jointpnp_cli.geometry import euler_to_matrix_t
 from jointpnp_cli.planning.costs import task_cost
-from jointpnp_cli.planning.init import PlaceCandidates, wrist_reachable
+from jointpnp_cli.planning.init import PlaceCandidates
+from jointpnp_cli.planning.init_grasps import wrist_reachable
 from jointpnp_cli.planning.problem import PlanScene
 from jointpnp_cli.robot.hand_geometry import HandGeometry
 

@@ -26,14 +26,8 @@ import torch
 from jointpnp_cli.config.schema.planning import PlanningConfig
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
-from jointpnp_cli.planning.init import (
-    GraspSamples,
-    PlaceInit,
-    place_candidates,
-    reachable_places,
-    region_occupancy,
-    sample_grasps,
-)
+from jointpnp_cli.planning.init import PlaceInit, place_candidates, reachable_places, region_occupancy
+from jointpnp_cli.planning.init_grasps import GraspSamples, sample_grasps
 from jointpnp_cli.planning.init_stack import stack_candidates
 from jointpnp_cli.planning.problem import PickPlaceProblem, PlanScene, ReleasePath, Stage
 from jointpnp_cli.planning.solver import SolveResult, SolveStatus

@@ -16,9 +16,7 @@ import time
 import numpy as np
 import torch
 
-from jointpnp_cli.planning.init import (
-    GraspSamples,
-)
+from jointpnp_cli.planning.init_grasps import GraspSamples
 from jointpnp_cli.planning.methods.base import (
     NO_GRASP,
     NO_PLACE,

@@ -11,10 +11,7 @@ import time
 import numpy as np
 import torch
 
-from jointpnp_cli.planning.init import (
-    GraspSamples,
-    rank_grasps,
-)
+from jointpnp_cli.planning.init_grasps import GraspSamples, rank_grasps
 from jointpnp_cli.planning.methods.base import (
     NO_GRASP,
     MethodResult,
