@@ -21,11 +21,9 @@ from jointpnp_cli.planning.init import (
     place_candidates,
     reachable_places,
     region_occupancy,
-    sample_grasps,
     thin,
-    wrist_reachable,
 )
-from jointpnp_cli.planning.init_grasps import rank_grasps
+from jointpnp_cli.planning.init_grasps import rank_grasps, sample_grasps, wrist_reachable
 from jointpnp_cli.planning.problem import transform_points_t
 from jointpnp_cli.robot.hand_geometry import hand_points
 from jointpnp_cli.robot.kinematics import ArmKinematics
