@@ -35,7 +35,7 @@ run: install
 	$(PNP) plan scenes/examples/quickstart.yaml --method joint --out results/quickstart
 
 test: install
-	$(PY) -m pytest -n 2 tests
+	$(PY) -m pytest -n 2 --durations=25 tests
 
 test-fast: install
 	$(PY) -m pytest -n 2 -m "not slow" tests

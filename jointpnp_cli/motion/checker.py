@@ -52,7 +52,7 @@ SELF, FLOOR, TABLE_PREFIX = "self", "floor", "table:"
 FINGER_STEP, FINGER_MAX = 0.05, 2.2  # rad: closing the fingers onto a carried object in steps, at most this far
 CARRIED_INFLATION = 0.0  # m: the carried hull is not inflated (the obstacles it passes are: one margin per pair)
 CARRIED_MASS = 1.0  # kg: the pick object's body is dynamic so that Bullet checks it against the static world
-JointVector = Sequence[float] | np.ndarray  # (7,) arm joint angles, rad
+JointVector = Sequence[float] | np.ndarray  # (n_arm,) arm joint angles, rad
 
 
 def table_name(name: str) -> str:
@@ -77,7 +77,7 @@ def _quat(rot: np.ndarray) -> list[float]:
 
 
 class MotionChecker:
-    """Validity of arm configurations ``q`` (7,) rad against the perceived world; see the module docstring.
+    """Validity of arm configurations ``q`` (n_arm,) rad against the perceived world; see the module docstring.
 
     ``pick`` names the hull that :meth:`attach` carries. Use as a context manager or call :meth:`close`.
     """
@@ -169,7 +169,7 @@ class MotionChecker:
     # ------------------------------------------------------------------ robot state
 
     def set_q(self, q: JointVector, carry: bool = True) -> None:
-        """Put the arm at ``q`` (7,) rad (and, with ``carry``, the carried object, if any, in the hand)."""
+        """Put the arm at ``q`` (n_arm,) rad (and, with ``carry``, the carried object, if any, in the hand)."""
         pybullet.resetJointStatesMultiDof(self.robot, self.arm, [[float(v)] for v in q], physicsClientId=self.cid)
         if carry and self._carry is not None:
             pos, quat = pybullet.getLinkState(self.robot, self.palm_link, computeForwardKinematics=1,
@@ -228,7 +228,7 @@ class MotionChecker:
     # ------------------------------------------------------------------ checks
 
     def valid(self, q: JointVector, allow: Allowance = STRICT) -> bool:
-        """Whether ``q`` (7,) is within the joint limits and free of collisions (under ``allow``)."""
+        """Whether ``q`` (n_arm,) is within the joint limits and free of collisions (under ``allow``)."""
         qa = np.asarray(q, dtype=float)
         if np.any(qa < self.lower) or np.any(qa > self.upper):
             return False

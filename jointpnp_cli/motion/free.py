@@ -1,4 +1,4 @@
-"""Free-space motion queries (DESIGN §6 "Motion"): OMPL in the arm's 7-D joint space against the *perceived*
+"""Free-space motion queries (DESIGN §6 "Motion"): OMPL in the arm's joint space against the *perceived*
 world of :class:`~jointpnp_cli.motion.checker.MotionChecker`, and what every query of the motion planner shares.
 
 This module owns the typed query failure (:class:`MotionError`, :class:`MotionFailureReason`), the OMPL plumbing
@@ -84,14 +84,14 @@ def _seed_ompl(seed: int) -> None:
     ou.setLogLevel(level)
 
 
-def read_state(state: Any) -> list[float]:
-    """A 7-D state's values (int indexing: works for real-vector and constrained states alike)."""
-    return [state[i] for i in range(7)]
+def read_state(state: Any, dim: int) -> list[float]:
+    """A ``dim``-D state's values (int indexing: works for real-vector and constrained states alike)."""
+    return [state[i] for i in range(dim)]
 
 
-def path_states(path: og.PathGeometric) -> np.ndarray:
-    """The states (N, 7) of an OMPL path."""
-    return np.array([read_state(s) for s in path.getStates()])
+def path_states(path: og.PathGeometric, dim: int) -> np.ndarray:
+    """The states (N, ``dim``) of an OMPL path in a ``dim``-D joint space."""
+    return np.array([read_state(s, dim) for s in path.getStates()])
 
 
 class CheckBudget:
@@ -120,9 +120,9 @@ class CheckBudget:
 
 
 def solution(
-    ss: og.SimpleSetup, budget: CheckBudget, simplify_checks: int, interpolate: bool = False
+    ss: og.SimpleSetup, budget: CheckBudget, simplify_checks: int, dim: int, interpolate: bool = False
 ) -> np.ndarray | None:
-    """Solve within ``budget.checks`` validity checks; the exact path's states (N, 7), simplified with up to
+    """Solve within ``budget.checks`` validity checks; the exact path's states (N, ``dim``), simplified with up to
     ``simplify_checks`` more (and, with ``interpolate``, interpolated by the space's own interpolation), or None."""
     ss.solve(budget.until(budget.checks))
     if not ss.haveExactSolutionPath():
@@ -132,11 +132,11 @@ def solution(
         ss.getPathSimplifier().simplify(path, budget.until(simplify_checks))
     if interpolate:
         path.interpolate()
-    return path_states(path)
+    return path_states(path, dim)
 
 
 def waypoints(path: np.ndarray, step: float = WAYPOINT_STEP) -> np.ndarray:
-    """``path`` (N, 7) linearly subdivided so that no joint changes more than ``step`` rad between rows."""
+    """``path`` (N, n_arm) linearly subdivided so that no joint changes more than ``step`` rad between rows."""
     rows = [path[:1]]
     for a, b in itertools.pairwise(path):
         n = max(1, math.ceil(float(np.abs(b - a).max()) / step))
@@ -182,7 +182,7 @@ class FreePlanner:
 
     def check_path(self, path: np.ndarray, allow: Callable[[float], Allowance], vertical: np.ndarray | None = None,
                    tol: float = math.inf) -> str | None:  # fmt: skip
-        """Dense re-check of the linear interpolation of ``path`` (N, 7); ``allow`` maps the fractional waypoint
+        """Dense re-check of the linear interpolation of ``path`` (N, n_arm); ``allow`` maps the fractional waypoint
         index to the relaxation there. None if valid, else what was hit."""
         dense, ts = self.checker.densify(path, self.cfg.recheck_step)
         for q, t in zip(dense, ts, strict=True):
@@ -194,7 +194,7 @@ class FreePlanner:
 
     def free(self, q0: np.ndarray, q1: np.ndarray, reason: str, allow: Allowance = STRICT,
              vertical: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
-        """Waypoints (N, 7) from ``q0`` to ``q1`` (both included); with ``vertical``, tilts above
+        """Waypoints (N, n_arm) from ``q0`` to ``q1`` (both included); with ``vertical``, tilts above
         ``orientation_tol`` are invalid too."""
         cfg, ch = self.cfg, self.checker
         tol = cfg.orientation_tol if vertical is not None else math.inf
@@ -224,15 +224,16 @@ class FreePlanner:
         space = joint_space(self.checker.lower, self.checker.upper)
         ss = og.SimpleSetup(space)
         budget = CheckBudget(self.cfg.max_checks, self.cfg.time_limit)
-        ss.setStateValidityChecker(budget.counted(lambda s: ok(s[0:7])))
+        dim = self.checker.spec.n_arm
+        ss.setStateValidityChecker(budget.counted(lambda s: ok(read_state(s, dim))))
         si = ss.getSpaceInformation()
         si.setStateValidityCheckingResolution(float(resolution))
         start, goal = space.allocState(), space.allocState()
-        start[0:7] = [float(v) for v in q0]
-        goal[0:7] = [float(v) for v in q1]
+        start[0:dim] = [float(v) for v in q0]
+        goal[0:dim] = [float(v) for v in q1]
         ss.setStartAndGoalStates(start, goal)
         ss.setPlanner(self._planner(si))
-        path = solution(ss, budget, self.cfg.simplify_checks)
+        path = solution(ss, budget, self.cfg.simplify_checks, dim)
         if path is not None:
             path[0], path[-1] = q0, q1
         return path

@@ -1,4 +1,4 @@
-"""Motion planning of a pick and place (DESIGN §6 "Motion"): OMPL in the arm's 7-D joint space against the
+"""Motion planning of a pick and place (DESIGN §6 "Motion"): OMPL in the arm's joint space against the
 *perceived* world of :class:`~jointpnp_cli.motion.checker.MotionChecker`.
 
 This module owns the assembly: ``plan_pick_place(plan, scene, obs, q_home, cfg, seed)`` returns a
@@ -98,7 +98,7 @@ def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: C
                     home: JointVector | None = None) -> PickPlaceMotion | MotionFailure:  # fmt: skip
     """Motion for a :class:`~jointpnp_cli.planning.plan.PickPlacePlan` in the world perceived as ``obs``
     (:class:`~jointpnp_cli.perception.sense.Observation`) with the tables of ``scene`` (:class:`SceneSpec`), from
-    ``q_home`` (7,) rad. ``support``: sensed objects the placement rests on (a stack), which the descent and the
+    ``q_home`` (n_arm,) rad. ``support``: sensed objects the placement rests on (a stack), which the descent and the
     retract may touch like the placement table. ``home``: also plan ``to_home``, from the retract's end back to
     ``home`` with the object left at its planned place (a sequence's next step starts there, and its cameras see
     past the arm). ``times``: seconds per segment, ``checker`` (building the perceived world), ``total``.

@@ -30,19 +30,20 @@ STRAIGHT_TILTS = tuple(math.radians(d) for d in (0, 10, 20, 30))  # lift, descen
 ANCHOR_ZONE = 0.03  # m from a straight segment's anchor (grasp / place) where its relaxation applies
 IK_ITERS, IK_DAMPING, IK_POS_TOL, IK_ROT_TOL = 30, 0.01, 1e-4, 1e-3  # palm_ik: iterations, damping, tolerances
 IK_NUDGE = 0.04  # rad: palm_ik's restarts from a stalled (singular) seed
-_NUDGES = np.array([[0, 1, 0, 1, 0, 1, 0], [0, -1, 0, -1, 0, -1, 0], [1, 1, 1, 1, 1, 1, 1], [-1, 1, -1, -1, 1, -1, 1]])
+# restart directions over the arm's joints (each pattern repeated to the arm's number of joints)
+_NUDGES = ((0, 1, 0, 1, 0, 1, 0), (0, -1, 0, -1, 0, -1, 0), (1,), (-1, 1, -1, -1, 1, -1, 1))
 
 
 # ----------------------------------------------------------------------------- palm IK
 
 
 def palm_ik(checker: MotionChecker, q: JointVector, pos: np.ndarray, rot: np.ndarray) -> np.ndarray | None:
-    """Damped least-squares palm IK from ``q`` (7,) to position ``pos`` (3,) m and orientation ``rot`` (3, 3),
+    """Damped least-squares palm IK from ``q`` (n_arm,) to position ``pos`` (3,) m and orientation ``rot`` (3, 3),
     world, within the joint limits; None unless within 0.1 mm and 1 mrad. Meant for small moves (a straight
     segment's next waypoint), so the solution stays on ``q``'s branch; where the iterations stall (a stretched,
     singular arm) they restart from ``q`` nudged by ``IK_NUDGE`` rad (fixed directions)."""
     start = np.asarray(q, dtype=float)
-    for nudge in (np.zeros(7), *(IK_NUDGE * d for d in _NUDGES)):
+    for nudge in (np.zeros(len(start)), *(IK_NUDGE * np.resize(d, len(start)) for d in _NUDGES)):
         x = _dls(checker, np.clip(start + nudge, checker.lower, checker.upper), pos, rot)
         if x is not None:
             return x
@@ -121,7 +122,7 @@ class StraightPlanner(FreePlanner):
     def straight(self, q_anchor: np.ndarray, offset: np.ndarray, toward_anchor: bool, reasons: tuple[str, str],
                  allow: Callable[[float], Allowance], tilts: Sequence[float] = (0.0,)) -> np.ndarray:  # fmt: skip
         """The palm from its pose at ``q_anchor`` along ``offset`` (3,) m, world, orientation held: waypoints
-        (N, 7) ending at ``q_anchor`` if ``toward_anchor`` else starting there. ``allow`` maps the palm's distance
+        (N, n_arm) ending at ``q_anchor`` if ``toward_anchor`` else starting there. ``allow`` maps the palm's distance
         from the anchor (m) to the relaxation there; ``reasons`` = (no IK, blocked). Where the line fails, it is
         tried again turned by each of ``tilts`` (rad) toward the robot's base (a line from a placement at the edge
         of the reach leaves it: the arm cannot stretch further); the first failure's reason is raised."""

@@ -16,7 +16,7 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Segment:
-    """``q`` (N, 7) waypoints, rad, the first equal to where the previous segment ended; ``length_m`` is the palm's
+    """``q`` (N, n_arm) waypoints, rad, the first equal to where the previous segment ended; ``length_m`` is the palm's
     Cartesian path length of a straight segment (None for free ones)."""
 
     name: str
@@ -25,8 +25,8 @@ class Segment:
     length_m: float | None = None
 
     def __post_init__(self) -> None:
-        if self.q.ndim != 2 or self.q.shape[1] != 7 or len(self.q) < 1:
-            raise ValueError(f"segment {self.name}: q must be (N ≥ 1, 7), got {self.q.shape}")
+        if self.q.ndim != 2 or len(self.q) < 1:
+            raise ValueError(f"segment {self.name}: q must be (N ≥ 1, n_arm), got {self.q.shape}")
 
     @property
     def start(self) -> np.ndarray:

@@ -45,7 +45,7 @@ class UprightConstraint(ob.Constraint):
     vertical. Jacobian: ∂(a·u)/∂q_i = (R a) · (e_z × ω_i), ω_i the joints' world axes."""
 
     def __init__(self, checker: MotionChecker, vertical: np.ndarray, tolerance: float = CONSTRAINT_TOL) -> None:
-        super().__init__(7, 2, tolerance)
+        super().__init__(checker.spec.n_arm, 2, tolerance)
         self.checker = checker
         v = np.asarray(vertical, dtype=float) / np.linalg.norm(vertical)
         helper = np.eye(3)[int(np.argmin(np.abs(v)))]
@@ -61,13 +61,13 @@ class UprightConstraint(ob.Constraint):
 
     def jacobian(self, x: np.ndarray, out: np.ndarray) -> None:
         rot = self._rot if x.tobytes() == self._at else self.checker.palm_rotation(x)  # Newton: J right after F
-        w = self.checker.joint_axes(x)  # (3, 7) world angular columns ω_i
+        w = self.checker.joint_axes(x)  # (3, n_arm) world angular columns ω_i
         ra = self.basis @ rot.T  # (2, 3): rows R a, R b
         out[0] = ra[0, 1] * w[0] - ra[0, 0] * w[1]  # (R a) · (e_z × ω_i), e_z × ω = (−ω_y, ω_x, 0)
         out[1] = ra[1, 1] * w[0] - ra[1, 0] * w[1]
 
     def project_q(self, q: JointVector) -> np.ndarray | None:
-        """``q`` (7,) projected onto the manifold (Newton, in place on a copy), or None if it does not converge."""
+        """``q`` (n_arm,) projected onto the manifold (Newton, in place on a copy), or None if it does not converge."""
         x = np.array(q, dtype=float)
         return x if self.project(x) else None
 
@@ -80,21 +80,21 @@ def _constrained_state(css: ob.ProjectedStateSpace, q: np.ndarray) -> Any:
 
 def _geodesic(csi: ob.ConstrainedSpaceInformation, css: ob.ProjectedStateSpace, a: np.ndarray,
               b: np.ndarray) -> np.ndarray | None:  # fmt: skip
-    """States (N, 7) of the manifold geodesic from ``a`` to ``b`` (both on it) if OMPL's constrained motion check
+    """States (N, len(a)) of the manifold geodesic from ``a`` to ``b`` (both on it) if OMPL's constrained motion check
     passes along it, else None."""
     start, goal = _constrained_state(css, a), _constrained_state(css, b)
     if not csi.checkMotion(start, goal):
         return None
     path = og.PathGeometric(csi, start, goal)
     path.interpolate()
-    return path_states(path)
+    return path_states(path, len(a))
 
 
 class TransferPlanner(FreePlanner):
     """The transfer query of :class:`~jointpnp_cli.motion.pick_place.MotionPlanner` (see the module docstring)."""
 
     def transfer(self, q0: np.ndarray, q1: np.ndarray, vertical: np.ndarray) -> np.ndarray:
-        """Waypoints (N, 7) from ``q0`` to ``q1`` keeping the world vertical in the palm frame at ``vertical``
+        """Waypoints (N, n_arm) from ``q0`` to ``q1`` keeping the world vertical in the palm frame at ``vertical``
         (within ``orientation_tol``); constrained planning first (``cfg.constrained``), free planning with a tilt
         check if that fails."""
         note = "unconstrained by config"
@@ -122,7 +122,7 @@ class TransferPlanner(FreePlanner):
         css.setDelta(cfg.constrained_delta)
         csi = ob.ConstrainedSpaceInformation(css)
         budget = CheckBudget(cfg.constrained_max_checks, cfg.time_limit)
-        csi.setStateValidityChecker(budget.counted(lambda s: ch.valid(read_state(s))))
+        csi.setStateValidityChecker(budget.counted(lambda s: ch.valid(read_state(s, ch.spec.n_arm))))
         csi.setup()
         problem = "no path within the time limit"
         clearance = self._clearance((start, goal), ch.valid)
@@ -158,11 +158,11 @@ class TransferPlanner(FreePlanner):
     def _constrained_search(self, csi: ob.ConstrainedSpaceInformation, css: ob.ProjectedStateSpace,
                             start: np.ndarray, goal: np.ndarray, budget: CheckBudget) -> np.ndarray | None:  # fmt: skip
         """``constrained_planner`` on the manifold from ``start`` to ``goal`` within ``constrained_max_checks``;
-        the simplified path's states (N, 7), geodesically interpolated, or None."""
+        the simplified path's states (N, n_arm), geodesically interpolated, or None."""
         self._next_seed()
         ss = og.SimpleSetup(csi)
         ss.setStartAndGoalStates(_constrained_state(css, start), _constrained_state(css, goal))
         ss.setPlanner(self._planner(csi, self.cfg.constrained_planner))
         ss.setup()
         budget.used = 0  # each search gets the whole budget
-        return solution(ss, budget, self.cfg.simplify_checks, interpolate=True)
+        return solution(ss, budget, self.cfg.simplify_checks, self.checker.spec.n_arm, interpolate=True)

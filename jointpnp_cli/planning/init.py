@@ -269,7 +269,8 @@ def thin(order: np.ndarray, xy: np.ndarray, yaw: np.ndarray, separation: float, 
 
 @dataclass(frozen=True)
 class PlaceInit:
-    """IK-feasible placements of one grasp, best first: ``q`` (k, 7), object ``poses`` (k, 4, 4), ``cost`` (k,) H."""
+    """IK-feasible placements of one grasp, best first: ``q`` (k, n_arm), object ``poses`` (k, 4, 4),
+    ``cost`` (k,) H."""
 
     q: Tensor
     poses: Tensor
@@ -294,7 +295,7 @@ def reachable_places(
     sizes = [len(c) for c in candidates]
     like = grasps.q
     if sum(sizes) == 0:
-        return [PlaceInit(like.new_zeros(0, 7), like.new_zeros(0, 4, 4), like.new_zeros(0)) for _ in candidates]
+        return [PlaceInit(like.new_zeros(0, kin.n), like.new_zeros(0, 4, 4), like.new_zeros(0)) for _ in candidates]
     ik = kin.ik(torch.cat(targets), n_seeds=cfg.ik_seeds, generator=generator, q_seed=torch.cat(seeds))
     out = []
     for c, q, ok in zip(candidates, ik.q.split(sizes), ik.success.split(sizes), strict=True):

@@ -21,8 +21,8 @@ from jointpnp_cli.robot.kinematics import ArmKinematics
 
 @dataclass(frozen=True)
 class GraspSamples:
-    """IK-feasible grasps: ``q`` (G, 7) rad, ``preshape`` (G,), ``palm_in_object`` (G, 4, 4) (from FK(q), so
-    exactly consistent with q), ``vectors`` (G, 7) model grasps, ``cost`` (G,) grasp cost, ``mode`` (G,) the MDN
+    """IK-feasible grasps: ``q`` (G, n_arm) rad, ``preshape`` (G,), ``palm_in_object`` (G, 4, 4) (from FK(q), so
+    exactly consistent with q), ``vectors`` (G, D) model grasps, ``cost`` (G,) grasp cost, ``mode`` (G,) the MDN
     component each was drawn from."""
 
     q: Tensor
@@ -82,7 +82,7 @@ def sample_grasps(
         if sum(len(q) for mode in kept for q, _ in mode) >= wanted:
             break
     like = scene.object_pose
-    q_of = [torch.cat([q for q, _ in m] or [like.new_zeros(0, 7)]) for m in kept]
+    q_of = [torch.cat([q for q, _ in m] or [like.new_zeros(0, kin.n)]) for m in kept]
     pre_of = [torch.cat([p for _, p in m] or [like.new_zeros(0)]) for m in kept]
     modes = [rank_grasps(scorer, scene, kin, q_of[k], pre_of[k], k) for k in range(k_modes)]
     order = [(rank, k) for k, m in enumerate(modes) for rank in range(len(m))]
@@ -111,7 +111,7 @@ def _fields(s: GraspSamples) -> tuple[Tensor, ...]:
 def rank_grasps(
     scorer: GraspScorer, scene: PlanScene, kin: ArmKinematics, q: Tensor, preshape: Tensor, mode: int = 0
 ) -> GraspSamples:
-    """:class:`GraspSamples` of arm configurations ``q (G, 7)`` and ``preshape (G,)``, lowest grasp cost first."""
+    """:class:`GraspSamples` of arm configurations ``q (G, n_arm)`` and ``preshape (G,)``, lowest grasp cost first."""
     with torch.no_grad():
         palm_obj = invert_transform(scene.object_pose) @ kin.fk(q) if len(q) else q.new_zeros(0, 4, 4)
         n_pre = kin.spec.hand.n_preshape

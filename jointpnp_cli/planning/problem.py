@@ -1,8 +1,9 @@
 """The pick-and-place problem (paper Eq. 5, DESIGN §6) as named, batched, differentiable torch terms.
 
-Decision vector ``x = [q_place (7) | q_grasp (7) | preshape (1)]`` (rad). The palm at grasp is ``FK(q_grasp)``;
-the grasp θ_g is the palm in the *object frame* at pick, ``ᵒT_g = T_obj⁻¹·FK(q_grasp)``, with the preshape; the
-rigid grasp carries the object to ``T_place = FK(q_place)·(ᵒT_g)⁻¹`` (the coupling). World frame, m, rad.
+Decision vector ``x = [q_place (n_arm) | q_grasp (n_arm) | preshape (0 or 1)]`` (rad; 7 + 7 + 1 for the iiwa).
+The palm at grasp is ``FK(q_grasp)``; the grasp θ_g is the palm in the *object frame* at pick,
+``ᵒT_g = T_obj⁻¹·FK(q_grasp)``, with the preshape; the rigid grasp carries the object to
+``T_place = FK(q_place)·(ᵒT_g)⁻¹`` (the coupling). World frame, m, rad.
 
 Cost (``cost_terms``, each ``(B,)``): ``grasp_success = −w_G·log F(θ_g)``, ``grasp_prior = −w_G·w_prior·log
 p_MDN(θ_g)`` (chart-independent and faded at the Euler gimbal: :meth:`GraspScorer.faded_log_prior`),

@@ -14,9 +14,10 @@ from jointpnp_cli.planning.solver import SolveStatus
 class PickPlacePlan:
     """A planned pick and place, world frame (m, rad); poses are (4, 4) arrays, None where no solution.
 
-    ``q_grasp``/``q_place`` (7,) arm joints, ``preshape`` rad; ``palm_grasp`` = FK(q_grasp), ``palm_place`` =
-    FK(q_place); ``palm_in_object`` the grasp in the sensed object frame and ``grasp`` its 7-D model vector;
-    ``object_pick`` the sensed object frame, ``object_place`` the planned one (the rigid-grasp coupling);
+    ``q_grasp``/``q_place`` (n_arm,) arm joints, ``preshape`` rad; ``palm_grasp`` = FK(q_grasp), ``palm_place`` =
+    FK(q_place); ``palm_in_object`` the grasp in the sensed object frame and ``grasp`` its model vector (7-D, or
+    6-D without a preshape); ``object_pick`` the sensed object frame, ``object_place`` the planned one (the
+    rigid-grasp coupling);
     ``grasp_probability`` F, ``placement_likelihood`` G = exp(−αH), ``task_cost`` H (m²·…); ``costs`` and
     ``violations`` per term (the joint problem's), ``max_violation``; ``status`` feasible | infeasible |
     no_init | nan | error and ``reason``; ``times`` per stage (s); ``alternatives``: the method's other feasible
