@@ -47,15 +47,26 @@ def render_scene_file(
 def _sdf_slice(scene: SceneSpec, obs: Observation, cfg: Config, out: Path) -> Path:
     """The scene SDF's slice through the pick object's centre, with the hand points of a side grasp."""
     from jointpnp_cli.mapping.scene_sdf import TablePlane, observed_scene_sdf
-    from jointpnp_cli.robot.hand_geometry import hand_points
     from jointpnp_cli.viz.sdf import save_sdf_slice_png
 
     scene_sdf = observed_scene_sdf(obs, [TablePlane.from_spec(t) for t in scene.tables], cfg)
-    palm = side_grasp_palm(obs.object_frame.pose.position, obs.object_frame.dims)
-    points = hand_points(0.0).double().numpy() @ palm[:3, :3].T + palm[:3, 3]
+    points = side_grasp_hand_points(cfg, obs.object_frame.pose.position, obs.object_frame.dims)
     z = float(obs.object_frame.pose.position[2])
     title = f"{scene.name}: SDF slice at z = {z:.3f} m, hand points (side grasp)"
     return save_sdf_slice_png(scene_sdf, out, z=z, hand_points_world=points, title=title)
+
+
+def side_grasp_hand_points(cfg: Config, center: np.ndarray, dims: np.ndarray) -> np.ndarray:
+    """The configured robot's planning hand points (world, m) in the open hand of :func:`side_grasp_palm`."""
+    import torch
+
+    from jointpnp_cli.robot.hand_geometry import hand_points
+    from jointpnp_cli.robot.hand_model import robot_hand_geometry
+    from jointpnp_cli.robot.spec import robot_spec
+
+    palm = side_grasp_palm(center, dims)
+    hand = robot_hand_geometry(robot_spec(cfg.robot), dtype=torch.float64)
+    return np.asarray(hand_points(0.0, hand).numpy() @ palm[:3, :3].T + palm[:3, 3])
 
 
 def side_grasp_palm(center: np.ndarray, dims: np.ndarray, gap: float = 0.02) -> np.ndarray:

@@ -217,12 +217,11 @@ def _swivel_rotations(phi: torch.Tensor, axes: torch.Tensor) -> torch.Tensor:
     return eye + s * k + (1 - c) * (k @ k)
 
 
-def finger_points(preshape: torch.Tensor | float, geom: HandGeometry | None = None) -> torch.Tensor:
+def finger_points(preshape: torch.Tensor | float, geom: HandGeometry) -> torch.Tensor:
     """The fingers' sweep points ``(..., K·Ns, 3)`` (palm frame) for preshape ``(...)`` (rad).
 
     Order: finger 1, finger 2, thumb (the Reflex), or the closing joints' order. Differentiable in ``preshape``.
     """
-    geom = geom or default_hand_geometry()
     phi = _preshape_tensor(preshape, geom)
     rot = _swivel_rotations(phi, geom.axes)  # (..., 3, 3, 3)
     pts = geom.pivots[:, None, :] + torch.einsum("...kij,knj->...kni", rot, geom.rest)
@@ -230,10 +229,9 @@ def finger_points(preshape: torch.Tensor | float, geom: HandGeometry | None = No
 
 
 def finger_points_and_derivative(
-    preshape: torch.Tensor | float, geom: HandGeometry | None = None
+    preshape: torch.Tensor | float, geom: HandGeometry
 ) -> tuple[torch.Tensor, torch.Tensor]:
     """Finger points ``(..., K·Ns, 3)`` and their analytic derivative ∂p/∂φ (same shape, m/rad)."""
-    geom = geom or default_hand_geometry()
     pts = finger_points(preshape, geom)
     lead = pts.shape[:-2]
     per = pts.reshape(*lead, geom.n_fingers, -1, 3)
@@ -242,17 +240,15 @@ def finger_points_and_derivative(
     return pts, deriv.reshape(pts.shape)
 
 
-def hand_points(preshape: torch.Tensor | float, geom: HandGeometry | None = None) -> torch.Tensor:
+def hand_points(preshape: torch.Tensor | float, geom: HandGeometry) -> torch.Tensor:
     """Palm then finger points ``(..., N, 3)``, palm frame, for preshape ``(...)``; labels: :func:`hand_labels`."""
-    geom = geom or default_hand_geometry()
     fingers = finger_points(preshape, geom)
     palm = geom.palm.expand(*fingers.shape[:-2], -1, 3)
     return torch.cat((palm, fingers), dim=-2)
 
 
-def hand_labels(geom: HandGeometry | None = None) -> torch.Tensor:
+def hand_labels(geom: HandGeometry) -> torch.Tensor:
     """``(N,)`` label per :func:`hand_points` point: ``PALM``, ``FINGER_1``, ``FINGER_2``, ``THUMB``."""
-    geom = geom or default_hand_geometry()
     parts = [torch.full((geom.n_palm,), PALM)]
     parts += [torch.full((geom.n_finger,), label) for label in (FINGER_1, FINGER_2, THUMB)[: geom.n_fingers]]
     return torch.cat(parts).to(geom.palm.device)
@@ -277,14 +273,13 @@ def grasp_points(
     object_points_obj: torch.Tensor | np.ndarray,
     palm_in_obj: torch.Tensor | np.ndarray,
     preshape: torch.Tensor | float,
-    geom: HandGeometry | None = None,
+    geom: HandGeometry,
 ) -> torch.Tensor:
     """Z_O⁺ = Z_O ∪ R_G(θ_g) in the object frame: ``(..., M + N, 3)``, object points first.
 
     ``object_points_obj`` ``(M, 3)``; ``palm_in_obj`` ``(..., 4, 4)`` object ← palm; ``preshape`` ``(...)``
     (rad). Computed in the geometry's dtype and device; differentiable in the pose and the preshape.
     """
-    geom = geom or default_hand_geometry()
     palm_in_obj = torch.as_tensor(palm_in_obj, dtype=geom.palm.dtype, device=geom.palm.device)
     hand = transform_points_t(palm_in_obj, hand_points(preshape, geom))
     obj = torch.as_tensor(object_points_obj, device=hand.device).to(hand.dtype).expand(*hand.shape[:-2], -1, 3)
@@ -295,10 +290,9 @@ def grasp_cloud(
     object_points_obj: torch.Tensor | np.ndarray,
     palm_in_obj: torch.Tensor | np.ndarray,
     preshape: torch.Tensor | float,
-    geom: HandGeometry | None = None,
+    geom: HandGeometry,
 ) -> GraspCloud:
     """:func:`grasp_points` plus the wrist sphere centres (object frame), with per-point radii and labels."""
-    geom = geom or default_hand_geometry()
     pts = grasp_points(object_points_obj, palm_in_obj, preshape, geom)
     palm_in_obj = torch.as_tensor(palm_in_obj, dtype=pts.dtype, device=pts.device)
     centres = transform_points_t(palm_in_obj, geom.sphere_centres.to(pts.dtype))

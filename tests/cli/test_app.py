@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 from typer.testing import CliRunner
@@ -75,3 +76,16 @@ def test_render_with_clouds_and_sdf_writes_both_pictures(tmp_path: Path) -> None
     result = runner.invoke(app, ["render", str(QUICKSTART), "--clouds", "--sdf", "--out", str(out)])
     assert result.exit_code == 0, result.output
     assert out.stat().st_size > 20_000 and (tmp_path / "quick_sdf.png").stat().st_size > 20_000
+
+
+@pytest.mark.parametrize("robot", ["iiwa7_reflex", "panda"])
+def test_the_sdf_picture_draws_the_configured_robots_hand(robot: str) -> None:
+    from jointpnp_cli.cli.render import side_grasp_hand_points
+    from jointpnp_cli.config import compose
+    from jointpnp_cli.robot.hand_model import robot_hand_geometry
+    from jointpnp_cli.robot.spec import load_robot
+
+    center, dims = np.array([0.5, -0.3, 0.09]), np.array([0.09, 0.04, 0.18])
+    points = side_grasp_hand_points(compose([f"robot={robot}"]), center, dims)
+    assert points.shape == (robot_hand_geometry(load_robot(robot)).n_points, 3)
+    assert np.linalg.norm(points.mean(0) - center) < 0.25
