@@ -1,8 +1,10 @@
 """Points on a URDF link's collision shapes, in the link frame (m): what PyBullet collides with, sampled.
 
 Boxes, cylinders and spheres by their surfaces; a mesh by the surface of its vertices' convex hull (PyBullet
-collides a moving body's mesh as that hull). Sampling is uniform over the area at about one point per
-``spacing²``, with a fixed seed, so the points are the same in every process.
+collides a moving body's mesh as that hull). The points are the hull's corners (thinned to ``spacing / 4`` apart:
+a plane such as a table top is nearest a convex shape at a corner, so a clearance from a plane is exact up to the
+thinning) and a uniform sampling of its faces at about one point per ``spacing²``, with a fixed seed, so the
+points are the same in every process.
 """
 
 from __future__ import annotations
@@ -67,9 +69,20 @@ def _obj_vertices(path: Path) -> np.ndarray:
     return np.asarray(rows, dtype=float)
 
 
+def _thinned(points: np.ndarray, spacing: float) -> np.ndarray:
+    """A greedy subset of ``points`` (in order) no two of which are closer than ``spacing``."""
+    kept: list[np.ndarray] = []
+    for p in points:
+        if all(np.linalg.norm(p - q) >= spacing for q in kept):
+            kept.append(p)
+    return np.array(kept).reshape(-1, 3)
+
+
 def _hull_points(vertices: np.ndarray, spacing: float) -> np.ndarray:
-    """Uniform points on the surface of the convex hull of ``vertices`` (fixed seed)."""
+    """The corners of the convex hull of ``vertices`` (thinned to ``spacing / 4``) and uniform points on its faces
+    (fixed seed)."""
     hull = ConvexHull(vertices)
+    corners = _thinned(vertices[np.sort(hull.vertices)], spacing / 4)
     tri = vertices[hull.simplices]  # (F, 3, 3)
     area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
     n = max(1, math.ceil(area.sum() / spacing**2))
@@ -80,4 +93,4 @@ def _hull_points(vertices: np.ndarray, spacing: float) -> np.ndarray:
     u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
     t = tri[face]
     samples = t[:, 0] + u[:, None] * (t[:, 1] - t[:, 0]) + v[:, None] * (t[:, 2] - t[:, 0])
-    return samples
+    return np.concatenate([corners, samples])

@@ -159,6 +159,24 @@ def test_hand_geometry_from_the_collision_shapes(panda: RobotSpec) -> None:
     assert geom.sphere_radii.min() > 0.05 and geom.wrist_span[1] == pytest.approx(0.85, abs=0.05)
 
 
+def test_hand_points_reach_the_corners_of_the_hand_body(panda: RobotSpec) -> None:
+    """A table or a wall is nearest the hand body at a corner of its hull: in every direction the collision points
+    reach within 5 mm of the body's farthest mesh vertex (face samples alone fell 2 cm short at 3.5 cm spacing)."""
+    import trimesh
+
+    from jointpnp_cli.robot.collision_points import link_collision_points
+
+    node = next(n for n in ET.parse(panda.urdf).getroot().iter("link") if n.get("name") == "panda_hand")
+    mesh = node.find("collision/geometry/mesh")
+    assert mesh is not None and node.find("collision/origin") is None
+    vertices = np.asarray(trimesh.load(mesh.get("filename"), force="mesh").vertices)
+    points = link_collision_points(panda.urdf, "panda_hand", 0.035)
+    d = np.random.default_rng(1).normal(size=(500, 3))
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    gap = (vertices @ d.T).max(0) - (points @ d.T).max(0)
+    assert gap.min() > -1e-9 and gap.max() < 0.005
+
+
 def test_the_reflex_keeps_its_own_hand_model() -> None:
     from jointpnp_cli.robot.hand_geometry import make_hand_geometry
     from jointpnp_cli.robot.hand_model import robot_hand_geometry
