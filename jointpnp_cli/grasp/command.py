@@ -27,7 +27,17 @@ from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.grasp.check import physics_check
-from jointpnp_cli.grasp.data import GraspDataset, Unit, data_root, generate, is_done, load_dataset, run_unit
+from jointpnp_cli.grasp.data import (
+    GraspDataset,
+    Unit,
+    all_units,
+    data_root,
+    generate,
+    is_done,
+    load_dataset,
+    run_unit,
+    shard_path,
+)
 from jointpnp_cli.grasp.model import GraspModel, checkpoint_path, save_checkpoint
 from jointpnp_cli.grasp.splits import SPLITS, object_splits
 from jointpnp_cli.grasp.train import History, ViewData, evaluate, fit_model
@@ -94,7 +104,8 @@ def git_commit() -> str:
 def load_splits(cfg: Config) -> dict[str, GraspDataset]:
     """Train / val / test datasets of ``grasp.data.out_dir``; an empty train or val split is an input error."""
     root = data_root(cfg)
-    sets = {s: load_dataset(root, s) for s in SPLITS}
+    configured = {shard_path(root, unit) for unit in all_units(cfg, SPLITS)}
+    sets = {s: load_dataset(root, s, only=configured) for s in SPLITS}
     for split in ("train", "val"):
         if len(sets[split]) == 0:
             raise InputError.single(

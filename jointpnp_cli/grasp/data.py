@@ -32,7 +32,7 @@ import os
 import sys
 import time
 import zlib
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Collection, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from multiprocessing import get_context
@@ -297,9 +297,10 @@ def generate(
 # ----------------------------------------------------------------------------- reading
 
 
-def _shard_files(directory: Path, split: str | None) -> tuple[list[Path], str]:
+def _shard_files(directory: Path, split: str | None, only: Collection[Path] | None) -> tuple[list[Path], str]:
     folder = directory / split if split else directory
-    return sorted(folder.glob("shard_*.npz")), split or folder.name
+    files = sorted(folder.glob("shard_*.npz"))
+    return [f for f in files if only is None or f in only], split or folder.name
 
 
 def _empty(name: str) -> GraspDataset:
@@ -317,10 +318,11 @@ def _empty(name: str) -> GraspDataset:
     )
 
 
-def load_dataset(directory: str | Path, split: str | None = None) -> GraspDataset:
+def load_dataset(directory: str | Path, split: str | None = None, only: Collection[Path] | None = None) -> GraspDataset:
     """Concatenate the shards of ``directory`` (a split folder, or the data root with ``split``), in file-name
-    order. Skip files are ignored."""
-    files, name = _shard_files(Path(directory), split)
+    order; with ``only``, just those of these paths (the units of the configured splits: a folder may hold shards
+    of objects that a different split configuration put there). Skip files are ignored."""
+    files, name = _shard_files(Path(directory), split, only)
     if not files:
         return _empty(name)
     views: dict[str, list[Any]] = {k: [] for k in ("voxels", "dims", "objects", "pose_index")}

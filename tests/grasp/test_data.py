@@ -225,3 +225,28 @@ def test_the_transport_label_fails_a_grasp_that_turns_in_the_hand(sugar_bench: G
     assert run_trial(sugar_bench, tilted, replace(data, transport_tilt_deg=180.0)).success
     narrow = int(np.argmin(sugar_bench.observation.object_frame.dims[:2]))
     assert run_trial(sugar_bench, top_grasp_of(sugar_bench, 0.03, narrow), data).success
+
+
+def _fake_shard(path: Path, name: str, pose: int) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.savez(path, voxels=np.ones((32, 32, 32), np.uint8), dims=np.ones(3, np.float32), object=name,
+             pose_index=pose, grasps=np.zeros((2, 7), np.float32), labels=np.array([0, 1], np.uint8),
+             top=np.zeros(2, np.uint8), lifted=np.zeros(2, np.float32))  # fmt: skip
+
+
+def test_training_reads_only_the_configured_splits_shards(tmp_path: Path) -> None:
+    """A data folder may hold shards that another split configuration wrote (an object that moved from val to
+    train when the training primitives grew): they are not read, so no object is in two splits."""
+    from jointpnp_cli.config import compose
+    from jointpnp_cli.grasp.command import load_splits
+
+    cfg = compose([f"grasp.data.out_dir={tmp_path}"])
+    names = object_splits(cfg.grasp.data)
+    for split in ("train", "val"):
+        _fake_shard(shard_path(tmp_path, Unit(split, names[split][0], 0)), names[split][0], 0)
+    stale = names["train"][0]  # as if a former configuration had it in val
+    _fake_shard(shard_path(tmp_path, Unit("val", stale, 0)), stale, 0)
+    _fake_shard(shard_path(tmp_path, Unit("train", names["train"][0], cfg.grasp.data.poses)), stale, 99)
+    sets = load_splits(cfg)
+    assert list(sets["train"].objects) == [names["train"][0]] and list(sets["val"].objects) == [names["val"][0]]
+    assert len(load_dataset(tmp_path, "val")) == 4  # unfiltered, the folder's every shard
