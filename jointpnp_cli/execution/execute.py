@@ -22,7 +22,8 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -205,11 +206,13 @@ class _Runner:
 
     # -- phases
 
-    def follow(self, name: str, seg: Segment, guarded: bool = False) -> bool:
+    def follow(self, name: str, seg: Segment, guarded: bool = False, empty: bool = False) -> bool:
         """Execute ``seg`` as phase ``name``; False when the motion must stop (lost object, blocked arm). ``guarded``
-        (the descent): stop where the carried object comes to rest on something, so that it is not pressed on."""
+        (the descent): stop where the carried object comes to rest on something, so that it is not pressed on.
+        ``empty`` (a free segment with the hand empty): at ``free_joint_speed``."""
         self.begin(name)
-        targets, velocities = sample_segment(seg, self.ex, self.dt, self.world.robot_spec.velocity)
+        speed = self.ex.free_joint_speed if empty else None
+        targets, velocities = sample_segment(seg, self.ex, self.dt, self.world.robot_spec.velocity, speed)
         carry = name in CARRY_PHASES
         for k in range(len(targets)):
             self.command(targets[k], velocities[k])
@@ -301,6 +304,16 @@ class _Runner:
         return not self.stop_reason
 
 
+@contextmanager
+def _solver_iterations(world: World, iterations: int) -> Iterator[None]:
+    """The physics solver at ``iterations`` per step inside the block, then back at ``sim.physics``'s."""
+    world.client.setPhysicsEngineParameter(numSolverIterations=int(iterations))
+    try:
+        yield
+    finally:
+        world.client.setPhysicsEngineParameter(numSolverIterations=world.cfg.sim.physics.solver_iterations)
+
+
 def _finite_or_inf(speed: float) -> float:
     """A speed as measured, or infinity when the physics produced NaN (it must not look calm)."""
     return speed if math.isfinite(speed) else math.inf
@@ -341,7 +354,9 @@ def execute(
 def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
     """to_pregrasp … retract, stopping at the first phase that fails (``run.stop_reason`` says why)."""
     ex, hand = run.ex, run.hand
-    if not (run.follow("to_pregrasp", motion.to_pregrasp) and run.follow("approach", motion.approach)):
+    with _solver_iterations(run.world, run.world.cfg.sim.physics.free_solver_iterations):
+        reached = run.follow("to_pregrasp", motion.to_pregrasp, empty=True)
+    if not (reached and run.follow("approach", motion.approach)):
         return
     hand.close()
     run.still("close", ex.close_s)
@@ -361,4 +376,4 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
     retract = motion.retract
     retracted = run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))
     if retracted and motion.to_home is not None:
-        run.follow("to_home", motion.to_home)
+        run.follow("to_home", motion.to_home, empty=True)

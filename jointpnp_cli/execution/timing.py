@@ -23,14 +23,15 @@ MIN_SEGMENT_S = 0.05  # s: the shortest segment duration (a single-waypoint segm
 MIN_JERK_PEAK = 1.875  # peak speed of a min-jerk profile / its mean speed
 
 
-def segment_duration(seg: Segment, ex: ExecutionConfig) -> float:
-    """Seconds to execute ``seg`` before the velocity-limit check (see the module docstring); 0 for one waypoint."""
+def segment_duration(seg: Segment, ex: ExecutionConfig, joint_speed: float | None = None) -> float:
+    """Seconds to execute ``seg`` before the velocity-limit check (see the module docstring); 0 for one waypoint.
+    ``joint_speed`` (rad/s) replaces ``ex.joint_speed`` for a free segment (e.g. the empty hand's)."""
     if len(seg.q) < 2:
         return 0.0
     if seg.straight and seg.length_m is not None:
         return max(seg.length_m / ex.straight_speed, MIN_SEGMENT_S)
     joint_len = float(np.abs(np.diff(seg.q, axis=0)).max(axis=1).sum())  # rad, the fastest joint's travel
-    return max(MIN_JERK_PEAK * joint_len / ex.joint_speed, MIN_SEGMENT_S)
+    return max(MIN_JERK_PEAK * joint_len / (joint_speed or ex.joint_speed), MIN_SEGMENT_S)
 
 
 def _path_parameter(seg: Segment) -> np.ndarray:
@@ -44,12 +45,12 @@ def _path_parameter(seg: Segment) -> np.ndarray:
 
 
 def sample_segment(
-    seg: Segment, ex: ExecutionConfig, dt: float, velocity_limits: Sequence[float]
+    seg: Segment, ex: ExecutionConfig, dt: float, velocity_limits: Sequence[float], joint_speed: float | None = None
 ) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
     """Joint targets ``(n, dof)`` rad and velocities ``(n, dof)`` rad/s, one per physics step of ``dt`` s, of
     ``seg`` (the last target is the segment's end), within the arm's ``velocity_limits`` (rad/s). Empty arrays for
-    a one-waypoint segment."""
-    duration, dof = segment_duration(seg, ex), seg.q.shape[1]
+    a one-waypoint segment. ``joint_speed``: as in :func:`segment_duration`."""
+    duration, dof = segment_duration(seg, ex, joint_speed), seg.q.shape[1]
     if duration == 0.0:
         return np.zeros((0, dof)), np.zeros((0, dof))
     u = _path_parameter(seg)

@@ -90,6 +90,8 @@ class MotionChecker:
         self.margin, self.pick = float(margin), pick
         self.names: dict[int, str] = {}
         self.hulls = {h.name: h for h in hulls}
+        self._arm_q: tuple[float, ...] | None = None  # the arm's joints as last set, and the palm there (pos, quat)
+        self._palm: tuple[tuple[float, ...], tuple[float, ...]] | None = None
         self._load_robot()
         self._filter_self_pairs()
         self._extra = 0.0
@@ -169,14 +171,25 @@ class MotionChecker:
     # ------------------------------------------------------------------ robot state
 
     def set_q(self, q: JointVector, carry: bool = True) -> None:
-        """Put the arm at ``q`` (n_arm,) rad (and, with ``carry``, the carried object, if any, in the hand)."""
-        pybullet.resetJointStatesMultiDof(self.robot, self.arm, [[float(v)] for v in q], physicsClientId=self.cid)
+        """Put the arm at ``q`` (n_arm,) rad (and, with ``carry``, the carried object, if any, in the hand). The arm
+        is only reset when ``q`` differs from the last one set (a validity check and a tilt of the same state
+        share it)."""
+        key = tuple(float(v) for v in q)
+        if key != self._arm_q:
+            pybullet.resetJointStatesMultiDof(self.robot, self.arm, [[v] for v in key], physicsClientId=self.cid)
+            self._arm_q, self._palm = key, None
         if carry and self._carry is not None:
-            pos, quat = pybullet.getLinkState(self.robot, self.palm_link, computeForwardKinematics=1,
-                                              physicsClientId=self.cid)[4:6]  # fmt: skip
-            obj_pos, obj_quat = pybullet.multiplyTransforms(pos, quat, *self._carry)
+            obj_pos, obj_quat = pybullet.multiplyTransforms(*self._palm_state(), *self._carry)
             body = self.bodies[str(self.pick)]
             pybullet.resetBasePositionAndOrientation(body, obj_pos, obj_quat, physicsClientId=self.cid)
+
+    def _palm_state(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """World (position, quaternion) of the palm at the arm's current joints (forward kinematics once per q)."""
+        if self._palm is None:
+            state = pybullet.getLinkState(self.robot, self.palm_link, computeForwardKinematics=1,
+                                          physicsClientId=self.cid)  # fmt: skip
+            self._palm = tuple(state[4]), tuple(state[5])
+        return self._palm
 
     def set_preshape(self, preshape: float) -> None:
         """Swivels at ``preshape`` rad; the fingers as they are (open, or closed on a carried object)."""
@@ -197,16 +210,12 @@ class MotionChecker:
     def palm_pose(self, q: JointVector) -> np.ndarray:
         """Palm pose (4, 4) world at ``q``."""
         self.set_q(q, carry=False)
-        pos, quat = pybullet.getLinkState(self.robot, self.palm_link, computeForwardKinematics=1,
-                                          physicsClientId=self.cid)[4:6]  # fmt: skip
-        return make_transform(pos, quat)
+        return make_transform(*self._palm_state())
 
     def palm_rotation(self, q: JointVector) -> np.ndarray:
         """Palm orientation (3, 3) world at ``q`` (cheaper than :meth:`palm_pose`)."""
         self.set_q(q, carry=False)
-        quat = pybullet.getLinkState(self.robot, self.palm_link, computeForwardKinematics=1,
-                                     physicsClientId=self.cid)[5]  # fmt: skip
-        return np.array(pybullet.getMatrixFromQuaternion(quat)).reshape(3, 3)
+        return np.array(pybullet.getMatrixFromQuaternion(self._palm_state()[1])).reshape(3, 3)
 
     def palm_jacobian(self, q: JointVector) -> np.ndarray:
         """Geometric palm Jacobian (6, dof) at ``q``: linear (m/rad) over angular (world frame) rows."""

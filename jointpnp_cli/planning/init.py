@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import torch
+from scipy import fft as scipy_fft
 from scipy.fft import next_fast_len
 from torch import Tensor
 
@@ -76,7 +77,7 @@ def region_occupancy(scene: PlanScene, cfg: PlanningConfig) -> Occupancy:
                          for c in (cfg.object_clearance, cfg.hand_clearance))  # fmt: skip
     radius = math.ceil(HAND_PAD / cell)
     shape = (next_fast_len(nx + radius, real=True), next_fast_len(ny + radius, real=True))
-    spectra = (np.fft.rfft2(obj_map, shape), np.fft.rfft2(hand_map, shape))
+    spectra = (scipy_fft.rfft2(obj_map, shape), scipy_fft.rfft2(hand_map, shape))
     return Occupancy(obj_map, hand_map, origin, cell, layers, scene.place_top, radius, shape, spectra)
 
 
@@ -120,12 +121,12 @@ def _product(spectrum: np.ndarray, kernels: np.ndarray, occ: Occupancy) -> np.nd
     """Σ_layers spectrum_l · rFFT(flipped K_l) at ``occ.shape``; empty layers (most of the object's) are skipped."""
     live = np.flatnonzero(kernels.any(axis=(1, 2)))
     flipped = kernels[live, ::-1, ::-1].astype(np.float64)
-    return (spectrum[live] * np.fft.rfft2(flipped, occ.shape)).sum(0)
+    return (spectrum[live] * scipy_fft.rfft2(flipped, occ.shape)).sum(0)
 
 
 def _counts(product: np.ndarray, occ: Occupancy) -> np.ndarray:
     """The map-sized window ``(nx, ny)`` of the inverse transform of a spectrum product."""
-    full = np.fft.irfft2(product, occ.shape)
+    full = scipy_fft.irfft2(product, occ.shape)
     nx, ny = occ.object.shape[1:]
     r = occ.radius
     return full[r : r + nx, r : r + ny]

@@ -104,7 +104,8 @@ class ArmKinematics:
         self.upper = torch.tensor(spec.upper, dtype=dtype, device=self.device)
         self.frame_names: tuple[str, ...] = tuple(self.chain.get_frame_names(exclude_fixed=False))
         self._frame_idx = {name: self.chain.frame_to_idx[name] for name in self.frame_names}
-        self._palm_terms = _palm_terms(self.chain, self._frame_idx[spec.grasp_link])
+        p0, pk_, pkk, tail, self._axes = _palm_terms(self.chain, self._frame_idx[spec.grasp_link])
+        self._palm_terms = p0, pk_, pkk, tail
 
     def _all_frames(self, q: Tensor) -> Tensor:
         """World transforms of every chain frame, ``[n_frames, N, 4, 4]`` for ``q`` [N, 7]."""
@@ -123,15 +124,19 @@ class ArmKinematics:
         axis' cross-product matrix), all seven in one expression, then their product with the fixed tail
         (pairwise: 3 batched products); plain autograd (the pose of :meth:`frame`, which computes every frame).
         """
-        p0, p1, p2, tail = self._palm_terms
-        flat = q.reshape(-1, self.n).to(p0)
-        s, c = flat.sin()[..., None, None], flat.cos()[..., None, None]
-        a = torch.addcmul(torch.addcmul(p0, s, p1), 1.0 - c, p2)  # (N, 7, 4, 4)
-        a = torch.cat([a, tail.expand(len(a), 1, 4, 4)], 1).view(-1, 4, 4)  # (N·8, 4, 4): the product in 3 halvings
-        while len(a) > len(flat):
-            lhs, rhs = a.view(-1, 2, 4, 4).unbind(1)  # the pairs (0·1, 2·3, …) of each row's factors
+        a = self._joint_factors(q)  # (N, 7, 4, 4)
+        a = torch.cat([a, self._palm_terms[3].expand(len(a), 1, 4, 4)], 1).view(-1, 4, 4)  # (N·8, 4, 4)
+        while len(a) > len(q.reshape(-1, self.n)):  # the product in 3 halvings: pairs (0·1, 2·3, …) of a row's
+            lhs, rhs = a.view(-1, 2, 4, 4).unbind(1)
             a = torch.bmm(lhs, rhs)
         return a.reshape(*q.shape[:-1], 4, 4)
+
+    def _joint_factors(self, q: Tensor) -> Tensor:
+        """``A_i = P_i·R_i(q_i)`` ``[N, n, 4, 4]`` of ``q`` [..., n] flattened (see :meth:`fk`)."""
+        p0, p1, p2, _ = self._palm_terms
+        flat = q.reshape(-1, self.n).to(p0)
+        s, c = flat.sin()[..., None, None], flat.cos()[..., None, None]
+        return torch.addcmul(torch.addcmul(p0, s, p1), 1.0 - c, p2)
 
     def fk_flange(self, q: Tensor) -> Tensor:
         """Flange pose ``[..., 4, 4]`` in the base/world frame for ``q`` [..., 7] rad."""
@@ -147,11 +152,19 @@ class ArmKinematics:
         return {name: frames[i].reshape(*batch, 4, 4) for name, i in self._frame_idx.items()}
 
     def fk_and_jacobian(self, q: Tensor) -> tuple[Tensor, Tensor]:
-        """Palm pose ``[..., 4, 4]`` and palm Jacobian ``[..., 6, 7]`` from one FK pass."""
-        flat = q.reshape(-1, self.n)
-        frames = self._all_frames(flat)
-        jac = self.chain.jacobian_tensor(flat, all_transforms=frames)
-        pose = frames[self._frame_idx[self.spec.grasp_link]]
+        """Palm pose ``[..., 4, 4]`` and geometric palm Jacobian ``[..., 6, 7]`` from one fused pass (no autograd
+        needed): the running products ``T_i = A_1⋯A_i`` of :meth:`fk`'s factors give joint i's world axis
+        ``R(T_i)·k_i`` and origin ``t(T_i)`` (``R_i`` turns about its own axis through the origin of ``P_i``), so
+        column i is ``[k × (p_palm − o_i); k]``."""
+        a = self._joint_factors(q)
+        running = [a[:, 0]]
+        for i in range(1, self.n):
+            running.append(torch.bmm(running[-1], a[:, i]))
+        frames = torch.stack(running, 1)  # (N, 7, 4, 4)
+        pose = torch.matmul(running[-1], self._palm_terms[3])
+        axes = torch.einsum("nikl,il->nik", frames[..., :3, :3], self._axes)  # (N, 7, 3)
+        linear = torch.cross(axes, pose[:, None, :3, 3] - frames[..., :3, 3], dim=-1)
+        jac = torch.cat([linear, axes], -1).transpose(1, 2)  # (N, 6, 7)
         return pose.reshape(*q.shape[:-1], 4, 4), jac.reshape(*q.shape[:-1], 6, self.n)
 
     def jacobian(self, q: Tensor) -> Tensor:
@@ -289,14 +302,15 @@ def _solved(err: Tensor, tol: tuple[float, float], n_seeds: int) -> Tensor:
     return _within(err, tol).reshape(-1, n_seeds).any(-1).repeat_interleave(n_seeds)
 
 
-def _palm_terms(chain: pk.SerialChain, palm: int) -> tuple[Tensor, Tensor, Tensor, Tensor]:
-    """``(P, P·K, P·K², tail)``: per revolute joint ``[7, 4, 4]`` the fixed offsets since the previous joint
-    (times its axis' cross-product matrix ``K``, once and twice), and the fixed offsets after the last joint.
+def _palm_terms(chain: pk.SerialChain, palm: int) -> tuple[Tensor, Tensor, Tensor, Tensor, Tensor]:
+    """``(P, P·K, P·K², tail, axes)``: per revolute joint ``[7, 4, 4]`` the fixed offsets since the previous joint
+    (times its axis' cross-product matrix ``K``, once and twice), the fixed offsets after the last joint, and the
+    joints' axes ``[7, 3]`` in their own frames.
     The chain is serial (frame f's parent is f − 1) up to the palm frame."""
     offsets, types, axes = chain._static_offsets, chain.joint_type_indices, chain.axes
     if not all(int(p) == f - 1 for f, p in enumerate(chain._direct_parent_idx[: palm + 1].tolist())):
         raise ValueError("the arm chain is not serial up to the palm")
-    pending, p0, pk_, pkk = torch.eye(4, dtype=offsets.dtype, device=offsets.device), [], [], []
+    pending, p0, pk_, pkk, ax = torch.eye(4, dtype=offsets.dtype, device=offsets.device), [], [], [], []
     for f in range(palm + 1):
         pending = pending @ offsets[f]
         if int(types[f]) == 1:  # revolute
@@ -306,10 +320,11 @@ def _palm_terms(chain: pk.SerialChain, palm: int) -> tuple[Tensor, Tensor, Tenso
             p0.append(pending)
             pk_.append(pending @ k)
             pkk.append(pending @ k @ k)
+            ax.append(offsets.new_tensor([x, y, z]))
             pending = torch.eye(4, dtype=offsets.dtype, device=offsets.device)
         elif int(types[f]) != 0:
             raise ValueError(f"frame {f}: only revolute and fixed joints are supported")
-    return torch.stack(p0), torch.stack(pk_), torch.stack(pkk), pending
+    return torch.stack(p0), torch.stack(pk_), torch.stack(pkk), pending, torch.stack(ax)
 
 
 def _without_contact(urdf: str) -> str:

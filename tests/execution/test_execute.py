@@ -192,9 +192,12 @@ def test_tilt_and_region_distance() -> None:
 @pytest.mark.sim
 def test_pick_and_place_of_a_box_succeeds(quickstart: PickPlaceMotion, cfg: Config) -> None:
     held: dict[str, list[bool]] = {}
+    iterations: dict[str, set[int]] = {}
 
     def holds(info: StepInfo) -> None:  # the hook sees every 8th step
         held.setdefault(info.phase, []).append(info.hand.holds(info.world.body_ids["pick"]))
+        solver = info.world.client.getPhysicsEngineParameters()["numSolverIterations"]
+        iterations.setdefault(info.phase, set()).add(solver)
 
     with executed(quickstart, cfg, hook=holds) as r:
         ex, out = r.execution, r.outcome
@@ -214,6 +217,15 @@ def test_pick_and_place_of_a_box_succeeds(quickstart: PickPlaceMotion, cfg: Conf
         assert ex.sim_s == pytest.approx(sum(p.sim_s for p in ex.phases)) and ex.wall_s > 0
         assert all(held["transfer"]) and not any(held["to_pregrasp"]) and not any(held["settle"])
         assert len(held["transfer"]) == pytest.approx(transfer.sim_s * 240 / 8, abs=2)
+        # the empty hand's way to the pre-grasp: faster and with fewer solver iterations, the rest as configured
+        free, physics = cfg.execution.free_joint_speed, cfg.sim.physics
+        to_pregrasp = ex.phase("to_pregrasp")
+        assert to_pregrasp is not None and free > cfg.execution.joint_speed
+        assert to_pregrasp.sim_s == pytest.approx(
+            segment_duration(quickstart.to_pregrasp, cfg.execution, free), abs=0.01
+        )
+        assert iterations.pop("to_pregrasp") == {physics.free_solver_iterations} != {physics.solver_iterations}
+        assert set().union(*iterations.values()) == {physics.solver_iterations}
         # the same physical result judged against a region that excludes it
         far = replace(r.world.scene.task, bounds=(0.9, 1.1, 0.5, 0.75))
         outside = judge(r.world, r.world.scene, "pick", None, ex, cfg.outcome, near_target, task=far)

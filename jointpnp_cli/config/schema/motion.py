@@ -37,6 +37,8 @@ class ExecutionConfig:
 
     joint_speed: float = 0.4  # rad/s peak of the fastest joint (the paper: MoveIt velocity scaling 0.2, ≈ 0.3 rad/s);
     # at 0.8 a fingertip top grasp of a tall 0.5 kg box swung 19° in the hand during the transfer and fell over
+    free_joint_speed: float = 0.8  # rad/s: joint_speed for the free segments with the hand empty (to_pregrasp,
+    # to_home): nothing swings in it, and the arm tracks within 3 mrad; half of a quickstart's to_pregrasp time
     straight_speed: float = 0.05  # m/s along straight segments (approach, lift, descent, retract)
     arm_force_scale: float = 1.0  # × the URDF torque limits as motor forces
     position_gain: float = 0.3

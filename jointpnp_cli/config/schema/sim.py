@@ -42,6 +42,8 @@ class PhysicsConfig:
 
     time_step: float = 1.0 / 240.0
     solver_iterations: int = 150
+    free_solver_iterations: int = 50  # while the arm moves to the pregrasp (hand empty, nothing touched: only the
+    # arm's motors to solve; they track as at 150, end error 1.6e-5 rad in the quickstart) — a third of its wall time
     gravity: float = -9.81
     object_friction: float = 1.5
     hand_friction: float = 1.5
