@@ -265,9 +265,10 @@ class PickPlaceProblem:
             out["grasp_prior"] = -cfg.w_grasp * self.grasp.w_prior * self.grasp.faded_log_prior(g)
         if st.object_place is not None and cfg.w_place > 0:
             out["placement"] = cfg.w_place * self.scene.task.alpha * task_cost(self.scene.task, st.object_place)
-        if self.stage is Stage.JOINT and cfg.w_joint_reg > 0:
-            n = self.kin.n
-            out["joint_reg"] = cfg.w_joint_reg * (x[:, :n] - x[:, n : 2 * n]).square().sum(1)
+        if self.stage is not Stage.GRASP and cfg.w_joint_reg > 0:  # place: against the fixed grasp's q
+            q_place, q_grasp, _ = self._split(x)
+            assert q_place is not None
+            out["joint_reg"] = cfg.w_joint_reg * (q_place - q_grasp).square().sum(1)
         return out
 
     # ------------------------------------------------------------------ constraints

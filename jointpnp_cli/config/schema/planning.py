@@ -24,6 +24,8 @@ class SolverConfig:
     inner_ftol: float = 1.0e-12  # L-BFGS-B relative merit-change tolerance
     memory: int = 20  # L-BFGS-B correction pairs
     prune_margin: float = 0.0  # stop an init whose f exceeds a feasible init's f by more than this (0: never)
+    prune_infeasible_after: int = 0  # stop an init infeasible after this many outer iterations once another is
+    # feasible (0: never)
     batched: bool = True  # several inits: one L-BFGS-B run on the stacked vector (else one after another)
 
 
