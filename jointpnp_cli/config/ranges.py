@@ -154,7 +154,6 @@ RANGES: dict[str, Range] = {
     "planning.solver.ftol": _nonneg(), "planning.solver.xtol": _nonneg(), "planning.solver.stall_iters": COUNT,
     "planning.solver.inner_gtol": _nonneg(), "planning.solver.inner_ftol": _nonneg(),
     "planning.solver.memory": COUNT, "planning.solver.prune_margin": _nonneg(),
-    "planning.solver.prune_infeasible_after": COUNT0,
     "planning.w_grasp": _nonneg(), "planning.w_place": _nonneg(), "planning.w_joint_reg": _nonneg(),
     "planning.rest_band": _nonneg(M), "planning.upright_tol_deg": Range(0.0, 180.0, unit=DEG),
     "planning.stack_tol": _pos(M), "planning.temperature": _pos(M), "planning.joint_margin": Range(0.0, 1.0, unit=RAD),

@@ -11,9 +11,7 @@ gradients come from autograd. Outer loop (PHR / Powell–Hestenes–Rockafellar,
   ``μ = μ_max`` and the violation stalls for ``stall_iters`` iterations, or after ``outer_iters``;
 * with ``prune_margin`` > 0, an init that has done an outer iteration stops (keeping its last outer iterate) as
   soon as its f exceeds the f of some feasible init (violation ≤ ``tol`` at its last outer iterate) by more than
-  the margin: it is dominated, and its remaining evaluations would only lengthen the batch; with
-  ``prune_infeasible_after`` = k > 0, so does an init still infeasible after k outer iterations once another init
-  is feasible (a feasible plan exists; the stragglers' climbs to feasibility set the batch's length).
+  the margin: it is dominated, and its remaining evaluations would only lengthen the batch.
 
 Several initialisations: with ``batched`` each is solved by its own outer loop and its own L-BFGS-B (exactly the
 algorithm of a lone solve) in its own thread, and every merit evaluation they ask for is gathered into ONE torch
@@ -178,15 +176,10 @@ def _raised(out: Eval | BaseException) -> Eval:
 
 
 def _dominated(r: _Run, runs: Sequence[_Run], cfg: SolverConfig) -> bool:
-    """Run ``r`` (after an outer iteration) has f above a feasible run's f by more than ``prune_margin``, or is
-    still infeasible after ``prune_infeasible_after`` outer iterations while another run is feasible."""
-    if r.outer < 1:
+    """Run ``r`` (after an outer iteration) has f above a feasible run's f by more than ``prune_margin``."""
+    if cfg.prune_margin <= 0 or r.outer < 1:
         return False
-    feasible = [s.f for s in runs if s is not r and s.violation <= cfg.tol]
-    if not feasible:
-        return False
-    late = 0 < cfg.prune_infeasible_after <= r.outer and r.violation > cfg.tol
-    return late or (cfg.prune_margin > 0 and r.f > min(feasible) + cfg.prune_margin)
+    return any(s is not r and s.violation <= cfg.tol and r.f > s.f + cfg.prune_margin for s in runs)
 
 
 def solve_ranked(

@@ -100,7 +100,7 @@ def test_stage_gradients_match_finite_differences(kin: ArmKinematics, x0: torch.
         assert all(n.startswith("grasp_") for n in prob.constraint_terms(x.clone()))
     else:
         prob, x = problem(kin, stage, fixed_grasp=(row[7:14], float(row[14]))), x0[:, :7]
-        assert set(prob.cost_terms(x.clone())) == {"placement"}
+        assert set(prob.cost_terms(x.clone())) == {"placement", "joint_reg"}  # against the fixed grasp's q
         assert all(n.startswith("place_") for n in prob.constraint_terms(x.clone()))
     _check_terms(prob, x, "costs")
     _check_terms(prob, x, "constraints")
@@ -113,6 +113,9 @@ def test_stage_terms_equal_the_joint_terms(kin: ArmKinematics, x0: torch.Tensor)
     grasp = problem(kin, Stage.GRASP)
     for name, value in place.constraint_terms(x0[:1, :7].clone()).items():
         assert torch.allclose(value, full[name], atol=1e-12), name
+    costs = joint.cost_terms(x0[:1].clone())
+    for name, value in place.cost_terms(x0[:1, :7].clone()).items():  # placement and joint_reg
+        assert torch.allclose(value, costs[name], atol=1e-12), name
     for name, value in grasp.constraint_terms(x0[:1, 7:].clone()).items():
         assert torch.allclose(value, full[name], atol=1e-12), name
     assert np.allclose(place.full(row[:7]), row) and np.allclose(grasp.full(row[7:])[7:], row[7:])

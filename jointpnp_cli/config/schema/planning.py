@@ -24,8 +24,6 @@ class SolverConfig:
     inner_ftol: float = 1.0e-12  # L-BFGS-B relative merit-change tolerance
     memory: int = 20  # L-BFGS-B correction pairs
     prune_margin: float = 0.0  # stop an init whose f exceeds a feasible init's f by more than this (0: never)
-    prune_infeasible_after: int = 0  # stop an init infeasible after this many outer iterations once another is
-    # feasible (0: never)
     batched: bool = True  # several inits: one L-BFGS-B run on the stacked vector (else one after another)
 
 
@@ -38,15 +36,17 @@ class PlanningConfig:
     """
 
     # The pick-and-place problem's scale: constraints in m (violations ~1e-2) against costs ~1, so the penalty
-    # starts at 1e3 (at 10 the first outer iterations trade clearance for grasp cost); the outer loop stops once
-    # feasible and f moves < 1e-2 (past that, outer iterations shave tenths of a mm off the violation and move f by
-    # ~1e-2 for ~40 evaluations each; issue 16); inner solves stop at 50 steps or a relative merit change < 1e-6
+    # starts at 1e3 (at 10 the first outer iterations trade clearance for grasp cost; at 1e4 3 of 8 scenes lost a
+    # placement 0.25 m nearer the target); the outer loop stops once feasible and f moves < 0.1 (1e-2: 26 % more
+    # torch passes on 12 unreachable_target scenes for the same plans, G within 0.005 in every scene; past 0.1
+    # nothing changes; issue 16); inner solves stop at 50 steps (25: 3 of 8 scenes lost that nearer placement) or a
+    # relative merit change < 1e-6
     # (1e-12 doubled the evaluations for the same optima, benchmarks/perf_plan.py); an init whose f is 0.1 above a
     # feasible one's stops (its tail set the batch's length; the kept plan did not change on the traced scenes).
     solver: SolverConfig = field(
         default_factory=lambda: SolverConfig(
             mu0=1.0e3,
-            ftol=1.0e-2,
+            ftol=0.1,
             xtol=1.0e-3,
             inner_iters=50,
             inner_gtol=1.0e-5,
