@@ -9,7 +9,7 @@
 * every sensed object as a convex hull of its cloud (built by :mod:`jointpnp_cli.motion.perceived_world`).
 
 It owns the validity of configurations (collisions, joint limits), the robot's kinematic queries in that client
-(palm pose, Jacobian, joint axes: the IK built on them is :func:`~jointpnp_cli.motion.straight.palm_ik`), the
+(palm pose, Jacobian: the IK built on them is :func:`~jointpnp_cli.motion.straight.palm_ik`), the
 carried object and the bound of the dense re-checks (:meth:`MotionChecker.densify`).
 
 Every obstacle (the tables too, as hulls of their boxes) is inflated by ``margin`` (m): Bullet's collision margin
@@ -17,8 +17,7 @@ rounds the hulls (an exact Minkowski sum with a ball). The carried object is not
 of bodies keeps one margin; :meth:`MotionChecker.inflated` grows them all further while a search runs. A
 configuration is valid when nothing penetrates (signed distance < 0) after ``performCollisionDetection`` (one
 broad/narrow phase pass in C++); then the robot's (and the carried object's) contacts are read and filtered by
-obstacle name in Python. Measured ≈ 0.04–0.1 ms per check on the 2-core development machine (the reset of the 7
-joints ≈ 0.02 ms of it); independent ``getClosestPoints`` queries agree with it on random configurations.
+obstacle name in Python (≈ 0.04–0.1 ms per check; ``getClosestPoints`` agrees on random configurations).
 
 Self-collision. Links are grouped into rigid groups (base, links 1…6, link 7 + the whole hand, whose joints are
 fixed while planning); pairs within a group or of adjacent groups never count. Arm links 5 and 7 are excluded as
@@ -90,8 +89,8 @@ class MotionChecker:
         self.margin, self.pick = float(margin), pick
         self.names: dict[int, str] = {}
         self.hulls = {h.name: h for h in hulls}
-        self._arm_q: tuple[float, ...] | None = None  # the arm's joints as last set, and the palm there (pos, quat)
-        self._palm: tuple[tuple[float, ...], tuple[float, ...]] | None = None
+        self._arm_q: tuple[float, ...] | None = None  # the arm's joints as last set, and the palm there (pos, quat):
+        self._palm: tuple[tuple[float, ...], tuple[float, ...]] | None = None  # both by set_q, the palm on demand
         self._load_robot()
         self._filter_self_pairs()
         self._extra = 0.0
@@ -171,9 +170,8 @@ class MotionChecker:
     # ------------------------------------------------------------------ robot state
 
     def set_q(self, q: JointVector, carry: bool = True) -> None:
-        """Put the arm at ``q`` (n_arm,) rad (and, with ``carry``, the carried object, if any, in the hand). The arm
-        is only reset when ``q`` differs from the last one set (a validity check and a tilt of the same state
-        share it)."""
+        """Put the arm at ``q`` (n_arm,) rad (and, with ``carry``, the carried object, if any, in the hand); reset only
+        when ``q`` differs from the last one set (a validity check and a tilt of one state share it)."""
         key = tuple(float(v) for v in q)
         if key != self._arm_q:
             pybullet.resetJointStatesMultiDof(self.robot, self.arm, [[v] for v in key], physicsClientId=self.cid)
@@ -186,9 +184,8 @@ class MotionChecker:
     def _palm_state(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
         """World (position, quaternion) of the palm at the arm's current joints (forward kinematics once per q)."""
         if self._palm is None:
-            state = pybullet.getLinkState(self.robot, self.palm_link, computeForwardKinematics=1,
-                                          physicsClientId=self.cid)  # fmt: skip
-            self._palm = tuple(state[4]), tuple(state[5])
+            fk = pybullet.getLinkState(self.robot, self.palm_link, computeForwardKinematics=1, physicsClientId=self.cid)
+            self._palm = tuple(fk[4]), tuple(fk[5])
         return self._palm
 
     def set_preshape(self, preshape: float) -> None:
@@ -213,7 +210,7 @@ class MotionChecker:
         return make_transform(*self._palm_state())
 
     def palm_rotation(self, q: JointVector) -> np.ndarray:
-        """Palm orientation (3, 3) world at ``q`` (cheaper than :meth:`palm_pose`)."""
+        """Palm orientation (3, 3) world at ``q``."""
         self.set_q(q, carry=False)
         return np.array(pybullet.getMatrixFromQuaternion(self._palm_state()[1])).reshape(3, 3)
 
@@ -225,10 +222,6 @@ class MotionChecker:
                                               physicsClientId=self.cid)  # fmt: skip
         n = self.spec.n_arm
         return np.vstack([np.asarray(lin)[:, :n], np.asarray(ang)[:, :n]])
-
-    def joint_axes(self, q: JointVector) -> np.ndarray:
-        """World directions (3, dof) of the arm's joint axes at ``q`` (the angular rows of the Jacobian)."""
-        return self.palm_jacobian(q)[3:]
 
     def vertical_in_palm(self, q: JointVector) -> np.ndarray:
         """The world vertical (3,) expressed in the palm frame at ``q`` (Rᵀ e_z, the last row of R)."""

@@ -61,7 +61,7 @@ class UprightConstraint(ob.Constraint):
 
     def jacobian(self, x: np.ndarray, out: np.ndarray) -> None:
         rot = self._rot if x.tobytes() == self._at else self.checker.palm_rotation(x)  # Newton: J right after F
-        w = self.checker.joint_axes(x)  # (3, n_arm) world angular columns ω_i
+        w = self.checker.palm_jacobian(x)[3:]  # (3, n_arm) world angular columns ω_i: the joints' axes
         ra = self.basis @ rot.T  # (2, 3): rows R a, R b
         out[0] = ra[0, 1] * w[0] - ra[0, 0] * w[1]  # (R a) · (e_z × ω_i), e_z × ω = (−ω_y, ω_x, 0)
         out[1] = ra[1, 1] * w[0] - ra[1, 0] * w[1]

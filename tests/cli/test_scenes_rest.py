@@ -75,8 +75,9 @@ def test_quickstart_with_a_dropped_duck_plans_executes_and_is_judged(tmp_path: P
     result = runner.invoke(app, ["plan", str(path), "--out", str(tmp_path / "run"), *SMALL])
     assert result.exit_code in (0, 1), result.output
     outcome = json.loads((tmp_path / "run" / "outcome.json").read_text())
-    if outcome["status"] == "ok":
-        assert outcome["grasp_success"] and result.exit_code == 0
+    if outcome["status"] == "ok":  # judged by physics: placed (exit 0), or a named failure at a named stage (exit 1)
+        assert result.exit_code == (0 if outcome["place_success"] else 1)
+        assert outcome["place_success"] or (outcome["failure_stage"] and outcome["failure_reason"])
     else:
         assert outcome["failure_stage"] and outcome["failure_reason"] and result.exit_code == 1
     assert (tmp_path / "run" / "final.png").stat().st_size > 0
