@@ -125,8 +125,9 @@ class ArmKinematics:
         (pairwise: 3 batched products); plain autograd (the pose of :meth:`frame`, which computes every frame).
         """
         a = self._joint_factors(q)  # (N, 7, 4, 4)
-        a = torch.cat([a, self._palm_terms[3].expand(len(a), 1, 4, 4)], 1).view(-1, 4, 4)  # (N·8, 4, 4)
-        while len(a) > len(q.reshape(-1, self.n)):  # the product in 3 halvings: pairs (0·1, 2·3, …) of a row's
+        rows = len(a)
+        a = torch.cat([a, self._palm_terms[3].expand(rows, 1, 4, 4)], 1).view(-1, 4, 4)  # (N·8, 4, 4)
+        while len(a) > rows:  # the product in 3 halvings: pairs (0·1, 2·3, …) of a row's factors
             lhs, rhs = a.view(-1, 2, 4, 4).unbind(1)
             a = torch.bmm(lhs, rhs)
         return a.reshape(*q.shape[:-1], 4, 4)
