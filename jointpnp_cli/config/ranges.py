@@ -166,7 +166,8 @@ RANGES: dict[str, Range] = {
     "planning.threads": COUNT0, "planning.release_samples": COUNT,
     # motion, execution, outcome, pipeline
     "motion.max_checks": COUNT, "motion.constrained_max_checks": COUNT,
-    "motion.simplify_checks": Range(0, whole=True), "motion.time_limit": _pos(S),
+    "motion.simplify_checks": Range(0, whole=True), "motion.quick_checks": Range(0, whole=True),
+    "motion.time_limit": _pos(S),
     "motion.check_resolution": Range(0.0, 1.0, True, True), "motion.recheck_step": _pos(M),
     "motion.margin": _nonneg(M), "motion.orientation_tol": _pos(RAD), "motion.constrained_delta": _pos(RAD),
     "motion.search_clearance": _nonneg(M), "motion.pregrasp_offset": _nonneg(M), "motion.lift": _nonneg(M),

@@ -18,6 +18,7 @@ from jointpnp_cli.execution.execute import execute
 from jointpnp_cli.execution.outcome import judge
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.mapping.scene_model import Surroundings
+from jointpnp_cli.motion.free import MotionFailureReason as Reason
 from jointpnp_cli.motion.pick_place import plan_pick_place
 from jointpnp_cli.motion.trajectory import PickPlaceMotion
 from jointpnp_cli.perception.cloud import SensingError
@@ -36,6 +37,8 @@ from jointpnp_cli.viz.scene import render_scene
 from jointpnp_cli.viz.video import keep_video, recorder_for
 
 PLAN_STAGES = ("sdf", "grasp_model", "init", "solve", "plan")
+# motion failures where a search ran out of validity checks (a larger budget may still find a path)
+SEARCH_FAILURES = frozenset({Reason.NO_MOTION_TO_PREGRASP, Reason.NO_MOTION_TO_PREPLACE, Reason.NO_MOTION_TO_HOME})
 
 
 @contextmanager
@@ -104,16 +107,40 @@ def _motion(
 ) -> PickPlacePlan | None:  # fmt: skip
     """The first of the plan's candidates with a full motion from the arm's configuration (``result.motion``),
     or None. ``stack``: objects the placement rests on (the descent may touch them); in a ``sequence`` the motion
-    ends back at home."""
+    ends back at home.
+
+    With several candidates and ``motion.quick_checks`` > 0, a quick pass comes first: each candidate in turn with
+    every search's budget cut to ``quick_checks``. A candidate that fails it only for want of a path (a search ran
+    out: see :data:`SEARCH_FAILURES`) is tried again in the full pass, in order; one that fails for another reason
+    (no IK, a blocked straight segment) fails the same with any budget and is not. A best plan whose transfer has
+    to change the arm's IK branch under the orientation constraint typically fails 25-50 s of full searches, where
+    the next plan's takes about a second."""
     start, home = world.arm_q(), (world.robot_spec.home if sequence else None)
-    for k, candidate in enumerate(plan.candidates()[: max(cfg.pipeline.motion_retries, 1)]):
-        result.record = replace(result.record, plans_tried=k + 1)
-        motion = plan_pick_place(candidate, request, obs, start, cfg, seed + k, stack, home)
-        if isinstance(motion, PickPlaceMotion):
-            result.motion = motion
-            return candidate
-        result.motion_failures.append(motion)
+    candidates = plan.candidates()[: max(cfg.pipeline.motion_retries, 1)]
+    quick = cfg.motion.quick_checks > 0 and len(candidates) > 1
+    retry = list(range(len(candidates)))
+    for budget in (quick_budget(cfg), cfg) if quick else (cfg,):
+        last = budget is cfg
+        again = []
+        for k in retry:
+            result.record = replace(result.record, plans_tried=max(result.record.plans_tried, k + 1))
+            motion = plan_pick_place(candidates[k], request, obs, start, budget, seed + k, stack, home)
+            if isinstance(motion, PickPlaceMotion):
+                result.motion = motion
+                return candidates[k]
+            if last or motion.reason not in SEARCH_FAILURES:
+                result.motion_failures.append(motion)
+            else:
+                again.append(k)
+        retry = again
     return None
+
+
+def quick_budget(cfg: Config) -> Config:
+    """``cfg`` with every motion search (free, constrained) limited to ``motion.quick_checks`` validity checks."""
+    n = cfg.motion.quick_checks
+    return replace(cfg, motion=replace(cfg.motion, max_checks=min(n, cfg.motion.max_checks),
+                                       constrained_max_checks=min(n, cfg.motion.constrained_max_checks)))  # fmt: skip
 
 
 def _execute(

@@ -13,6 +13,7 @@ class MotionConfig:
     max_checks: int = 60000  # validity checks per free-space search (≈ 5 s; a hopeless query fails after them)
     constrained_max_checks: int = 15000  # per orientation-held transfer search (≈ 5 s; a hopeless transfer costs ≈ 3×)
     simplify_checks: int = 3000  # validity checks of path simplification
+    quick_checks: int = 3000  # first pass over a plan's candidates: every search's budget (see trial/stages.py; 0: off)
     time_limit: float = 120.0  # s: backstop per search against a hanging check (results never depend on the clock)
     check_resolution: float = 0.002  # OMPL validity-checking resolution (fraction of the space extent, 13.99 rad)
     recheck_step: float = 0.01  # m: dense re-check, no robot point moves more than this between checks
