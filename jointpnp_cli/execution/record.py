@@ -125,6 +125,17 @@ class Execution:
         turn = np.degrees(np.arccos(np.clip((np.trace(a[:3, :3].T @ b[:3, :3]) - 1) / 2, -1.0, 1.0)))
         return float(np.linalg.norm(a[:3, 3] - b[:3, 3])), float(turn)
 
+    def tilt(self, name: str = "touchdown") -> float:
+        """How far (deg) the pick object's vertical axis turned from the start to the end of phase ``name`` (NaN
+        when not reached): an object placed in the orientation it stood in (SE(2) tasks) touches down tilted by this
+        (the in-hand turn about the vertical does not count)."""
+        later = self.phase(name)
+        if later is None:
+            return float("nan")
+        up_then = self.start_poses[self.pick].matrix()[2, :3]  # world z in the object frame
+        up_now = later.poses[self.pick].matrix()[2, :3]
+        return float(np.degrees(np.arccos(np.clip(up_then @ up_now, -1.0, 1.0))))
+
     def _held(self, name: str) -> tuple[float, float]:
         """:meth:`in_hand_change` until phase ``name`` if it comes at or after the close, else NaN."""
         names = [p.name for p in self.phases]
@@ -146,6 +157,7 @@ class Execution:
             "wall_s": self.wall_s, "tracking_max_rad": self.tracking_max, "start_offset_rad": self.start_offset,
             "peak_speed_m_s": self.peak_speed, "exploded": self.exploded,
             "release_peak_speed_m_s": self.release_peak_speed, "release_shift_m": self.release_shift,
-            **dict(zip(IN_HAND, self.in_hand_change(), strict=True)),
-            "phases": [p.to_json() | dict(zip(IN_HAND, self._held(p.name), strict=True)) for p in self.phases],
+            **dict(zip(IN_HAND, self.in_hand_change(), strict=True)), "touchdown_tilt_deg": self.tilt(),
+            "phases": [p.to_json() | dict(zip(IN_HAND, self._held(p.name), strict=True))
+                       | {"tilt_deg": self.tilt(p.name)} for p in self.phases],
         }  # fmt: skip

@@ -1,4 +1,5 @@
-"""The execution record's in-hand change: the pick object's pose in the palm frame from the close to touchdown."""
+"""The execution record's in-hand change (the pick object's pose in the palm frame from the close to touchdown) and
+its tilt at touchdown."""
 
 from __future__ import annotations
 
@@ -29,5 +30,8 @@ def test_in_hand_change_is_the_object_motion_in_the_palm_frame() -> None:
     out = ex.to_json()
     assert out["in_hand_shift_m"] == pytest.approx(0.02, abs=1e-9)
     assert [p["in_hand_shift_m"] for p in out["phases"]] == [0.0, pytest.approx(0.02, abs=1e-9)]  # per phase
+    assert ex.tilt() == pytest.approx(10.0, abs=1e-6) and ex.tilt("close") == pytest.approx(0.0, abs=1e-6)
+    assert out["touchdown_tilt_deg"] == pytest.approx(10.0, abs=1e-6)  # the 90° about the vertical does not count
+    assert [p["tilt_deg"] for p in out["phases"]] == [pytest.approx(0.0, abs=1e-6), pytest.approx(10.0, abs=1e-6)]
     no_touchdown = Execution("box", 0.0, {"box": box_close}, phases[:1], {"box": box_close})
-    assert all(math.isnan(v) for v in no_touchdown.in_hand_change())
+    assert all(math.isnan(v) for v in (*no_touchdown.in_hand_change(), no_touchdown.tilt()))
