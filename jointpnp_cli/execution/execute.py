@@ -2,8 +2,9 @@
 
 :func:`execute` runs a :class:`~jointpnp_cli.motion.trajectory.PickPlaceMotion` in a :class:`World` whose arm is
 at the motion's start (home): preshape → ``to_pregrasp`` → ``approach`` → ``close`` → ``lift`` → ``hold`` →
-``transfer`` → ``descend`` → ``open`` → ``retract`` [→ ``to_home``] → ``settle``. The object is held by friction
-alone (never a constraint between hand and object); the hand is actuated by :class:`HandController` (setting V4).
+``transfer`` [→ ``adjust``] → ``descend`` → ``open`` → ``retract`` [→ ``to_home``] → ``settle``. The object is held
+by friction alone (never a constraint between hand and object); the hand is actuated by :class:`HandController`
+(setting V4).
 
 This module owns the runner: the phases in order, the arm's control and the stop conditions. A segment's targets
 per physics step come from :mod:`jointpnp_cli.execution.timing`; what happened is recorded as the
@@ -11,7 +12,7 @@ per physics step come from :mod:`jointpnp_cli.execution.timing`; what happened i
 POSITION_CONTROL target and a feed-forward velocity, with motor forces of the URDF torque limits ×
 ``arm_force_scale`` and the config's position and velocity gains.
 
-While the object is carried (lift, hold, transfer, descend) the execution checks every ``execution.check_every``
+While the object is carried (lift, hold, transfer, adjust, descend) the execution checks every ``execution.check_every``
 steps whether it is lost: no hand link touches it and it has moved ``execution.lost_slip`` m in the palm frame
 since the end of the close. A lost object, or an arm that cannot reach a segment's end (``execution.blocked_tol``
 rad), stops the motion early: the arm holds where it is and the world settles for ``settle_s`` so that the
@@ -34,7 +35,7 @@ from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.execution.record import Execution, PhaseRecord
 from jointpnp_cli.execution.timing import sample_segment
 from jointpnp_cli.geometry import Pose, quat_to_matrix
-from jointpnp_cli.motion.trajectory import PickPlaceMotion, Segment
+from jointpnp_cli.motion.trajectory import PickPlaceMotion, ReleaseMotion, Segment
 from jointpnp_cli.robot.kinematics import arm_kinematics
 from jointpnp_cli.scene.bullet import pybullet
 from jointpnp_cli.sim.hand import HandController, link_index
@@ -50,6 +51,7 @@ PHASES = (
     "lift",
     "hold",
     "transfer",
+    "adjust",
     "descend",
     "touchdown",
     "relax",
@@ -64,7 +66,8 @@ SUPPORT_BAND = 0.01  # m: contacts this close to the carried object's lowest poi
 GUARD_EVERY = 4  # physics steps between the guarded descent's support checks (60 Hz)
 UNLOAD_STEP = 0.0005  # m of palm travel per step of backing off a pressed placement
 UNLOAD_FACTOR = 1.2  # the support may push with this × the object's weight (the hand no longer presses)
-CARRY_PHASES = frozenset({"lift", "hold", "transfer", "descend", "touchdown"})  # the object must stay in the hand
+# the object must stay in the hand
+CARRY_PHASES = frozenset({"lift", "hold", "transfer", "adjust", "descend", "touchdown"})
 
 
 @dataclass(frozen=True)
@@ -80,6 +83,9 @@ class StepInfo:
 
 
 StepHook = Callable[[StepInfo], None]
+# after the transfer: (the arm's commanded q, the palm's pose at the end of the close, the palm's pose now) → a
+# release re-planned for the object's sensed pose in the hand, or None to keep the motion's own
+Adjust = Callable[[np.ndarray, Pose, Pose], ReleaseMotion | None]
 
 
 # ----------------------------------------------------------------------------- the runner
@@ -322,15 +328,16 @@ def _finite_or_inf(speed: float) -> float:
 # ----------------------------------------------------------------------------- execute
 
 
-def execute(
-    world: World, motion: PickPlaceMotion, cfg: Config, pick: str, hook: StepHook | None = None, hook_every: int = 8
-) -> Execution:
+def execute(world: World, motion: PickPlaceMotion, cfg: Config, pick: str, hook: StepHook | None = None,
+            hook_every: int = 8, adjust: Adjust | None = None) -> Execution:  # fmt: skip
     """Run ``motion`` in ``world`` by physics and return what happened (see the module docstring).
 
     ``pick`` names the object to carry (a key of ``world.body_ids``). The arm is teleported to the motion's first
     waypoint if it is not there (the distance is recorded as ``start_offset``) and the hand reset open at the
     motion's preshape. ``hook`` (if any) is called every ``hook_every`` physics steps (8: 30 Hz) with a
-    :class:`StepInfo`, e.g. to draw a GUI or record video frames. Nothing is judged here: see
+    :class:`StepInfo`, e.g. to draw a GUI or record video frames. ``adjust`` (if any) is asked after the transfer
+    for a release re-planned from the object's sensed pose in the hand; its ``adjust`` segment then runs as phase
+    ``adjust`` and its descent and retract replace the motion's. Nothing is judged here: see
     :func:`jointpnp_cli.execution.outcome.judge`.
     """
     assert world.robot_id is not None, "execution needs a world with a robot"
@@ -343,7 +350,7 @@ def execute(
     start_poses = world.object_poses()
     run = _Runner(world, hand, cfg.execution, pick, hook, max(1, hook_every))
     run.command(start, np.zeros_like(start))
-    _run_phases(run, motion)
+    _run_phases(run, motion, adjust)
     stopped = run.records[-1].name if run.stop_reason else ""
     run.command(world.arm_q() if run.stop_reason else run.q_cmd, np.zeros(world.robot_spec.n_arm))
     run.still("settle", cfg.execution.settle_s)
@@ -351,7 +358,7 @@ def execute(
                      run.stop_reason, offset, cfg.execution.explosion_speed)  # fmt: skip
 
 
-def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
+def _run_phases(run: _Runner, motion: PickPlaceMotion, adjust: Adjust | None = None) -> None:
     """to_pregrasp … retract, stopping at the first phase that fails (``run.stop_reason`` says why)."""
     ex, hand = run.ex, run.hand
     with _solver_iterations(run.world, run.world.cfg.sim.physics.free_solver_iterations):
@@ -363,17 +370,23 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion) -> None:
     run.grip = run.object_in_palm()
     if not (run.follow("lift", motion.lift) and run.still("hold", ex.hold_s, check=True)):
         return
-    if not (run.follow("transfer", motion.transfer) and run.follow("descend", motion.descend, guarded=True)):
+    if not run.follow("transfer", motion.transfer):
         return
-    run.touchdown(motion.descend)
+    close = run.records[[r.name for r in run.records].index("close")].palm
+    release = None if adjust is None or close is None else adjust(run.q_cmd, close, run.palm_pose())
+    if release is not None and not run.follow("adjust", release.adjust):
+        return
+    descend, retract = (motion.descend, motion.retract) if release is None else (release.descend, release.retract)
+    if not run.follow("descend", descend, guarded=True):
+        return
+    run.touchdown(descend)
     hand.relax()
     run.still("relax", ex.relax_s)
-    run.unload(motion.descend)
+    run.unload(descend)
     run.grip = None
     run.still("ease", hand.ease_open())
     hand.open()
     run.still("open", max(ex.open_s, hand.opening_time()))
-    retract = motion.retract
     retracted = run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))
     if retracted and motion.to_home is not None:
         run.follow("to_home", motion.to_home, empty=True)

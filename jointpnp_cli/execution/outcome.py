@@ -162,7 +162,7 @@ def _grasp_failure(ex: Execution, world: World, scene: SceneSpec, cfg: OutcomeCo
     approach, close, lift, transfer = (ex.phase(n) for n in ("approach", "close", "lift", "transfer"))
     if ex.stop_reason == "exploded":
         return _Judged(ex.stopped_in, OutcomeReason.EXPLODED)
-    if ex.stop_reason == "arm_blocked" and ex.stopped_in in ("to_pregrasp", "approach", "lift", "transfer"):
+    if ex.stop_reason == "arm_blocked" and ex.stopped_in in ("to_pregrasp", "approach", "lift", "transfer", "adjust"):
         return _Judged(ex.stopped_in, OutcomeReason.ARM_BLOCKED)
     if approach is not None and knocked(start[pick], approach.poses[pick], cfg):
         return _Judged("approach", OutcomeReason.PICK_OBJECT_KNOCKED)
@@ -170,7 +170,7 @@ def _grasp_failure(ex: Execution, world: World, scene: SceneSpec, cfg: OutcomeCo
         return _Judged("close", OutcomeReason.GRASP_FAILED)
     if lift is None or lifted < cfg.lift_min:
         return _Judged("lift", OutcomeReason.NOT_LIFTED)
-    if ex.stop_reason == "object_lost" and ex.stopped_in in ("hold", "transfer"):
+    if ex.stop_reason == "object_lost" and ex.stopped_in in ("hold", "transfer", "adjust"):
         return _Judged(ex.stopped_in, OutcomeReason.DROPPED_IN_TRANSFER)
     if transfer is None or len(transfer.finger_contacts) < MIN_FINGER_LINKS:
         return _Judged("transfer", OutcomeReason.DROPPED_IN_TRANSFER)

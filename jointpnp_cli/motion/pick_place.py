@@ -6,8 +6,11 @@ This module owns the assembly: ``plan_pick_place(plan, scene, obs, q_home, cfg, 
 straight lift with the object attached, orientation-held transfer to the pre-place, straight descent, [open],
 straight retract) or a :class:`MotionFailure` naming the stage and the reason. Every segment's first
 configuration is the previous one's last. The straight segments are solved first (they are cheap and fail fast),
-the OMPL queries last. Near its anchor a straight segment is relaxed: the approach may touch the pick object, the
-lift leaves its table, the descent and the retract may touch the placement table (to ``margin + place_touch``).
+the OMPL queries last. ``plan_release(plan, scene, obs, q_now, palm_in_object, cfg, seed)`` re-plans the end for
+an object sensed turned or slipped in the hand after the transfer (a :class:`ReleaseMotion`: a free ``adjust`` to a
+new pre-place, the descent and the retract, so that it lands where the plan put it). Near its anchor a straight
+segment is relaxed: the approach may touch the pick object, the lift leaves its table, the descent and the retract
+may touch the placement table (to ``margin + place_touch``).
 
 :class:`MotionPlanner` combines the queries, each in a module of its own:
 
@@ -20,7 +23,8 @@ lift leaves its table, the descent and the retract may touch the placement table
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -30,8 +34,8 @@ from jointpnp_cli.config import MotionConfig
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.motion.checker import JointVector, MotionChecker, table_name
 from jointpnp_cli.motion.free import MotionError, tilt
-from jointpnp_cli.motion.straight import STRAIGHT_TILTS, StraightPlanner, anchor_zone
-from jointpnp_cli.motion.trajectory import PickPlaceMotion, Segment
+from jointpnp_cli.motion.straight import STRAIGHT_TILTS, StraightPlanner, anchor_zone, palm_ik
+from jointpnp_cli.motion.trajectory import PickPlaceMotion, ReleaseMotion, Segment
 from jointpnp_cli.motion.transfer import TransferPlanner, UprightConstraint
 from jointpnp_cli.robot.spec import robot_spec
 
@@ -41,6 +45,7 @@ __all__ = [
     "MotionPlanner",
     "UprightConstraint",
     "plan_pick_place",
+    "plan_release",
     "tilt",
 ]
 
@@ -106,16 +111,11 @@ def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: C
     A plan that turns the object (SE(3), a stack) has different palm tilts at grasp and at place: its transfer is
     planned free, not orientation-held."""
     mcfg = cfg.motion if isinstance(cfg, Config) else cfg
-    robot = robot_spec(cfg.robot) if isinstance(cfg, Config) else None  # None: the default robot
     stages = _Stages()
     needed = (plan.q_grasp, plan.q_place, plan.palm_in_object, plan.object_pick, plan.object_place)
     if any(v is None for v in needed):
         return MotionFailure("plan", "no_plan", f"the plan has no solution ({plan.status})", 0.0)
-    t = time.perf_counter()
-    objects = {name: cloud.points for name, cloud in obs.objects.items()}
-    with MotionChecker.from_observation(scene.tables, objects, obs.pick, plan.object_pick, float(plan.preshape or 0.0),
-                                        mcfg.margin, robot) as checker:  # fmt: skip
-        stages.times["checker"] = time.perf_counter() - t
+    with _checker(plan, scene, obs, cfg, stages) as checker:
         try:
             mp = MotionPlanner(checker, mcfg, seed)
             segments = _plan_segments(mp, plan, scene, obs, np.asarray(q_home), stages, support)
@@ -130,31 +130,94 @@ def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: C
     return PickPlaceMotion(preshape=float(plan.preshape or 0.0), times=dict(stages.times), **segments)
 
 
+def plan_release(plan: Any, scene: Any, obs: Any, q_now: JointVector, palm_in_object: np.ndarray,
+                 cfg: Config | MotionConfig, seed: int = 0,
+                 support: tuple[str, ...] = ()) -> ReleaseMotion | MotionFailure:  # fmt: skip
+    """The release for the object carried at ``palm_in_object`` (4, 4: the palm in the object frame, as sensed after
+    the transfer; the plan's grasp turned or slipped in the hand), so that the object lands at the plan's
+    ``object_place``: the palm there by IK from the plan's ``q_place``, the straight descent and retract from it, and
+    a free ``adjust`` motion from ``q_now`` (the transfer's end) to the new pre-place, the object attached as sensed.
+    Same perceived world and relaxations as :func:`plan_pick_place`."""
+    mcfg, stages = cfg.motion if isinstance(cfg, Config) else cfg, _Stages()
+    palm = np.asarray(plan.object_place) @ palm_in_object
+    with _checker(plan, scene, obs, cfg, stages) as ch:
+        try:
+            mp = MotionPlanner(ch, mcfg, seed)
+            q_place = stages.run("descend", lambda: _ik(ch, np.asarray(plan.q_place, dtype=float), palm))
+            touch = _place_touch(scene, support, mcfg)
+            ch.detach(plan.object_place)
+            retract = _retract(mp, stages, q_place, obs.pick, touch)
+            ch.attach(q_place, palm_in_object)
+            descend = _descend(mp, stages, q_place, touch)
+            adjust = stages.run("adjust", lambda: mp.free(np.asarray(q_now), descend[0], "no_motion_to_preplace"))
+        except _StageFailure as exc:
+            return exc.failure
+    return ReleaseMotion(Segment("adjust", adjust), Segment("descend", descend, True, mcfg.preplace_offset),
+                         Segment("retract", retract, True, mcfg.retract), dict(stages.times))  # fmt: skip
+
+
+@contextmanager
+def _checker(plan: Any, scene: Any, obs: Any, cfg: Config | MotionConfig, stages: _Stages) -> Iterator[MotionChecker]:
+    """The perceived world of ``obs`` with the tables of ``scene`` (its build time in ``stages.times``)."""
+    mcfg = cfg.motion if isinstance(cfg, Config) else cfg
+    robot = robot_spec(cfg.robot) if isinstance(cfg, Config) else None  # None: the default robot
+    t = time.perf_counter()
+    objects = {name: cloud.points for name, cloud in obs.objects.items()}
+    with MotionChecker.from_observation(scene.tables, objects, obs.pick, plan.object_pick, float(plan.preshape or 0.0),
+                                        mcfg.margin, robot) as checker:  # fmt: skip
+        stages.times["checker"] = time.perf_counter() - t
+        yield checker
+
+
+def _ik(ch: MotionChecker, seed: np.ndarray, palm: np.ndarray) -> np.ndarray:
+    q = palm_ik(ch, seed, palm[:3, 3], palm[:3, :3])
+    if q is None:
+        raise MotionError("no_ik_preplace", "no IK for the palm at the place with the object as sensed in the hand")
+    return q
+
+
+def _place_touch(scene: Any, support: tuple[str, ...], cfg: MotionConfig) -> dict[str, float]:
+    """Near the place pose, the placement table (and a stack's support) may be penetrated by this (m)."""
+    touch = cfg.margin + cfg.place_touch
+    return {table_name(scene.task.region): touch} | {n: touch for n in support}
+
+
+def _retract(mp: MotionPlanner, stages: _Stages, q_place: np.ndarray, pick: str, touch: dict[str, float]) -> np.ndarray:
+    """The straight retract back along palm −x from ``q_place`` (the hand open, the object left at its place)."""
+    x_place = mp.checker.palm_pose(q_place)[:3, 0]
+    zone = anchor_zone(frozenset({pick}), touch)
+    return stages.run("retract", lambda: mp.straight(q_place, -mp.cfg.retract * x_place, False,
+                      ("retract_blocked", "retract_blocked"), zone, STRAIGHT_TILTS))  # fmt: skip
+
+
+def _descend(mp: MotionPlanner, stages: _Stages, q_place: np.ndarray, touch: dict[str, float]) -> np.ndarray:
+    """The straight descent onto ``q_place`` from ``preplace_offset`` above (the object attached)."""
+    up = np.array([0.0, 0.0, 1.0])
+    return stages.run("descend", lambda: mp.straight(q_place, mp.cfg.preplace_offset * up, True,
+                      ("no_ik_preplace", "descent_blocked"), anchor_zone(touch=touch), STRAIGHT_TILTS))  # fmt: skip
+
+
 def _plan_segments(mp: MotionPlanner, plan: Any, scene: Any, obs: Any, q_home: np.ndarray,
                    stages: _Stages, support: tuple[str, ...] = ()) -> dict[str, Segment]:  # fmt: skip
     """The six segments, cheapest first; raises :class:`_StageFailure`."""
-    ch, cfg, m = mp.checker, mp.cfg, mp.cfg.margin
+    ch, cfg = mp.checker, mp.cfg
     q_grasp, q_place = np.asarray(plan.q_grasp, dtype=float), np.asarray(plan.q_place, dtype=float)
-    x_grasp, x_place = ch.palm_pose(q_grasp)[:3, 0], ch.palm_pose(q_place)[:3, 0]
+    x_grasp = ch.palm_pose(q_grasp)[:3, 0]
     up = np.array([0.0, 0.0, 1.0])
     xy = (float(plan.object_pick[0, 3]), float(plan.object_pick[1, 3]))
     pick_table = frozenset(table_name(t.name) for t in scene.tables if t.contains(xy))  # under the sensed object
-    place_touch = {table_name(scene.task.region): m + cfg.place_touch} | {n: m + cfg.place_touch for n in support}
+    touch = _place_touch(scene, support, cfg)
     if not ch.valid(q_home):
         detail = f"home configuration invalid: {ch.collisions(q_home)[:3]}"
         raise _StageFailure(MotionFailure("to_pregrasp", "start_in_collision", detail, stages.elapsed()))
     approach = stages.run("approach", lambda: mp.straight(q_grasp, -cfg.pregrasp_offset * x_grasp, True,
                           ("no_ik_pregrasp", "approach_blocked"), anchor_zone(frozenset({obs.pick}))))  # fmt: skip
     ch.detach(plan.object_place)
-    retract_zone = anchor_zone(frozenset({obs.pick}), place_touch)
-    retract = stages.run("retract", lambda: mp.straight(q_place, -cfg.retract * x_place, False,
-                         ("retract_blocked", "retract_blocked"), retract_zone, STRAIGHT_TILTS))  # fmt: skip
+    retract = _retract(mp, stages, q_place, obs.pick, touch)
     ch.attach(q_grasp, plan.palm_in_object)
     lift = stages.run("lift", lambda: mp.straight(q_grasp, cfg.lift * up, False, ("lift_blocked", "lift_blocked"),
                       anchor_zone(pick_table), STRAIGHT_TILTS))  # fmt: skip
-    place_zone = anchor_zone(touch=place_touch)
-    descend = stages.run("descend", lambda: mp.straight(q_place, cfg.preplace_offset * up, True,
-                         ("no_ik_preplace", "descent_blocked"), place_zone, STRAIGHT_TILTS))  # fmt: skip
+    descend = _descend(mp, stages, q_place, touch)
     ch.detach()
     to_pregrasp = stages.run("to_pregrasp", lambda: mp.free(q_home, approach[0], "no_motion_to_pregrasp"))
     ch.attach(q_grasp, plan.palm_in_object)

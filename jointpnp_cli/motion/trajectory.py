@@ -56,3 +56,15 @@ class PickPlaceMotion:
     def segments(self) -> tuple[Segment, ...]:
         tail = () if self.to_home is None else (self.to_home,)
         return (self.to_pregrasp, self.approach, self.lift, self.transfer, self.descend, self.retract, *tail)
+
+
+@dataclass(frozen=True)
+class ReleaseMotion:
+    """The release re-planned for the carried object's sensed pose in the hand
+    (:func:`~jointpnp_cli.motion.pick_place.plan_release`): ``adjust`` from where the transfer ended to the new
+    pre-place, then ``descend`` and ``retract``, in place of the motion's own; ``times`` per segment (s)."""
+
+    adjust: Segment
+    descend: Segment
+    retract: Segment
+    times: dict[str, float] = field(default_factory=dict)

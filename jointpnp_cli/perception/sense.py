@@ -18,6 +18,7 @@ object frame, fills the central ``voxel_fill``³ block; see :class:`VoxelGrid` f
 from __future__ import annotations
 
 import time
+from contextlib import nullcontext
 from dataclasses import dataclass
 from typing import Any
 
@@ -83,12 +84,19 @@ def sense(world: Any, cfg: Config, rng: np.random.Generator, pick: str | None = 
     )
 
 
-def render_views(world: Any, cfg: Config, rng: np.random.Generator) -> list[DepthFrame]:
-    """One :class:`DepthFrame` per scene camera, rendered with the robot moved out of view."""
+def render_views(world: Any, cfg: Config, rng: np.random.Generator, stow: bool = True) -> list[DepthFrame]:
+    """One :class:`DepthFrame` per scene camera, rendered with the robot moved out of view (``stow``), or where it
+    is (it then hides what is behind it; its own pixels are never an object's)."""
     cam_cfg = cfg.sim.camera
     cams = scene_cameras(world.scene, cam_cfg)
-    with world.robot_stowed(), hidden(world.client, background_bodies(world)):
+    with world.robot_stowed() if stow else nullcontext(), hidden(world.client, background_bodies(world)):
         return [capture(world.client, cam, cam_cfg.renderer, rng, cam_cfg.depth_noise_std) for cam in cams]
+
+
+def sense_held(world: Any, cfg: Config, rng: np.random.Generator, name: str) -> PointCloud:
+    """The cloud of object ``name`` seen by every scene camera now, the robot left where it is: the object in the
+    hand (the fingers hide part of it)."""
+    return segment(render_views(world, cfg, rng, stow=False), {name: world.body_ids[name]}, cfg.perception)[name]
 
 
 def background_bodies(world: Any) -> list[int]:

@@ -22,7 +22,7 @@ import math
 from dataclasses import asdict, dataclass, field, fields
 from enum import StrEnum
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from jointpnp_cli.config.robots import DEFAULT_ROBOT
 from jointpnp_cli.execution.outcome import Outcome
@@ -31,6 +31,9 @@ from jointpnp_cli.mapping.scene_model import Agreement
 from jointpnp_cli.motion.pick_place import MotionFailure
 from jointpnp_cli.motion.trajectory import PickPlaceMotion
 from jointpnp_cli.planning.result import PickPlacePlan
+
+if TYPE_CHECKING:
+    from jointpnp_cli.trial.in_hand import InHandCheck
 
 
 class TrialStatus(StrEnum):
@@ -57,6 +60,7 @@ class FailureStage(StrEnum):
     LIFT = "lift"
     HOLD = "hold"
     TRANSFER = "transfer"
+    ADJUST = "adjust"
     DESCEND = "descend"
     TOUCHDOWN = "touchdown"
     RELAX = "relax"
@@ -155,6 +159,7 @@ class Trial:
     plan: PickPlacePlan | None = None
     motion: PickPlaceMotion | None = None
     motion_failures: list[MotionFailure] = field(default_factory=list)
+    in_hand: list[InHandCheck] = field(default_factory=list)  # the check before the descent (at most one)
     execution: Execution | None = None
     outcome: Outcome | None = None
     files: list[Path] = field(default_factory=list)

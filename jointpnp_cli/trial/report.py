@@ -30,6 +30,7 @@ def outcome_json(result: Trial) -> dict[str, Any]:
         out["execution"] = result.execution.to_json()
     if result.motion is not None:
         out["motion_times_s"] = result.motion.times
+    out["in_hand_check"] = result.in_hand[0].to_json() if result.in_hand else None
     out["motion_failures"] = [
         {"stage": f.stage, "reason": f.reason, "detail": f.detail} for f in result.motion_failures
     ]

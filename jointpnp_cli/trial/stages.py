@@ -30,6 +30,7 @@ from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.scene.spec import SceneSpec
 from jointpnp_cli.sim.world import World
+from jointpnp_cli.trial.in_hand import in_hand_adjuster
 from jointpnp_cli.trial.plan_only import write_plan
 from jointpnp_cli.trial.record import FailureStage, Trial, TrialRecord, TrialStatus
 from jointpnp_cli.viz.plan import render_plan
@@ -153,9 +154,13 @@ def _execute(
     assert result.motion is not None
     before = world.object_poses()
     recorder = recorder_for(cfg) if out_dir is not None else None
+    stack = around.stack if around is not None else ()
+    adjust = (in_hand_adjuster(world, obs, plan, request, cfg, result.record.seed, stack, result.in_hand)
+              if cfg.pipeline.in_hand_check else None)  # fmt: skip
     with timed(times, "exec"):
         try:
-            result.execution = execute(world, result.motion, cfg, obs.pick, recorder.hook if recorder else None)
+            result.execution = execute(world, result.motion, cfg, obs.pick, recorder.hook if recorder else None,
+                                       adjust=adjust)  # fmt: skip
         except Exception as exc:  # a crashed simulation is a failed trial, not a crashed benchmark
             result.record = replace(result.record, status=TrialStatus.EXEC_FAILED, failure_stage=FailureStage.EXECUTE,
                                     failure_reason=f"{type(exc).__name__}: {exc}")  # fmt: skip

@@ -21,12 +21,12 @@ from scipy.spatial.transform import Rotation, Slerp
 from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.execution.execute import PHASES as EXECUTION_PHASES
-from jointpnp_cli.execution.execute import StepHook, StepInfo, execute
+from jointpnp_cli.execution.execute import Adjust, StepHook, StepInfo, execute
 from jointpnp_cli.execution.outcome import Outcome, judge, outside_distance, tilt_from
 from jointpnp_cli.execution.record import Execution
 from jointpnp_cli.execution.timing import sample_segment, segment_duration
 from jointpnp_cli.geometry import Pose
-from jointpnp_cli.motion.trajectory import PickPlaceMotion, Segment
+from jointpnp_cli.motion.trajectory import PickPlaceMotion, ReleaseMotion, Segment
 from jointpnp_cli.robot.kinematics import ArmKinematics
 from jointpnp_cli.robot.spec import load_robot
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, load_scene
@@ -38,7 +38,7 @@ PICK_XY, BOX_TOP, BOX_HALF = (0.45, -0.32), 0.175, (0.045, 0.02, 0.0875)  # the 
 PLACE_XY = (0.62, 0.42)  # the quickstart task's target
 GAP = 0.03  # m of palm above the box's top at the grasp
 LIFT, OFFSET = 0.12, 0.10  # m: lift height; pre-grasp above the grasp and pre-place above the place
-PHASES = [p for p in EXECUTION_PHASES if p != "to_home"]  # a motion without a way back home
+PHASES = [p for p in EXECUTION_PHASES if p not in ("to_home", "adjust")]  # no way back home, no adjusted release
 
 
 @pytest.fixture(scope="module")
@@ -138,13 +138,14 @@ def near_target(pose: np.ndarray) -> float:
 
 @contextmanager
 def executed(
-    motion: PickPlaceMotion, cfg: Config, scene: SceneSpec | None = None, hook: StepHook | None = None
-) -> Iterator[Run]:
+    motion: PickPlaceMotion, cfg: Config, scene: SceneSpec | None = None, hook: StepHook | None = None,
+    adjust: Adjust | None = None,
+) -> Iterator[Run]:  # fmt: skip
     """Build the scene (default: quickstart), execute ``motion`` on its pick object and judge it."""
     scene = scene or load_scene(QUICKSTART)
     world = World.build(scene, cfg)
     try:
-        ex = execute(world, motion, cfg, "pick", hook=hook)
+        ex = execute(world, motion, cfg, "pick", hook=hook, adjust=adjust)
         yield Run(world, ex, judge(world, scene, "pick", None, ex, cfg, near_target))
     finally:
         world.close()
@@ -329,3 +330,42 @@ def test_a_tall_box_between_two_neighbours_is_released_without_disturbing_it(kin
         assert out.place_success and out.knocked_over == (), out
         assert ex.release_peak_speed <= 0.05, [(p.name, p.pick_peak_speed) for p in ex.phases]
         assert ex.release_shift < 0.01 and out.tilt_deg < 5.0
+
+
+@pytest.mark.sim
+def test_an_adjusted_release_replaces_the_descent_and_the_retract(
+    quickstart: PickPlaceMotion, kin: ArmKinematics, cfg: Config
+) -> None:
+    """After the transfer the execution asks ``adjust`` (with the commanded q and the palm's poses at the close and
+    now) for a new release; the one returned here moves the box 4 cm back along y before the descent: it runs as
+    phase ``adjust`` and the box is placed there. Asked again and given None, the motion's own release runs."""
+    asked: list[tuple[np.ndarray, Pose, Pose]] = []
+    place = palm_down((PLACE_XY[0], PLACE_XY[1] - 0.04), BOX_TOP + GAP + 0.004)
+    start = quickstart.transfer.end
+    moved = ik_path(kin, line(raised(quickstart_place(kin, quickstart), OFFSET), raised(place, OFFSET), 0.01), start)
+    adjust = Segment("adjust", np.vstack([start, moved]))
+    descend = straight("descend", kin, adjust.end, raised(place, OFFSET), place)
+    back = place.copy()
+    back[:3, 3] -= OFFSET * place[:3, 0]
+    release = ReleaseMotion(adjust, descend, straight("retract", kin, descend.end, place, back))
+
+    def ask(q: np.ndarray, palm_close: Pose, palm_now: Pose) -> ReleaseMotion | None:
+        asked.append((q, palm_close, palm_now))
+        return release
+
+    with executed(quickstart, cfg, adjust=ask) as r:
+        ex, out = r.execution, r.outcome
+        names = [p.name for p in ex.phases]
+        assert names[names.index("transfer") + 1] == "adjust" and ex.completed and out.place_success, out
+        assert abs(out.object_pose[1, 3] - (PLACE_XY[1] - 0.04)) < 0.02  # the box went where the new release put it
+        (q, palm_close, palm_now), close = asked[0], ex.phase("close")
+        assert len(asked) == 1 and np.array_equal(q, start) and close is not None and close.palm is not None
+        np.testing.assert_allclose(palm_close.position, close.palm.position)
+        np.testing.assert_allclose(palm_now.position, kin.fk(torch.as_tensor(start)).numpy()[:3, 3], atol=0.003)
+    with executed(quickstart, cfg, adjust=lambda *_: None) as r:
+        assert [p.name for p in r.execution.phases] == PHASES and r.outcome.place_success
+
+
+def quickstart_place(kin: ArmKinematics, motion: PickPlaceMotion) -> np.ndarray:
+    """The palm pose (4, 4) at the end of ``motion``'s descent."""
+    return kin.fk(torch.as_tensor(motion.descend.end)).numpy()

@@ -74,6 +74,11 @@ class PipelineConfig:
     """One trial: plan → motion → execution → outcome."""
 
     motion_retries: int = 3  # feasible plans tried (best first) when motion planning fails for one
+    # after the transfer, sense the carried object (trial/in_hand.py) and re-plan the release when it would land more
+    # than in_hand_tol_deg or in_hand_tol_m off the plan's placement
+    in_hand_check: bool = True
+    in_hand_tol_deg: float = 3.0
+    in_hand_tol_m: float = 0.005
     pictures: str = "all"  # all | final | none: a trial's PNGs (scene, grasp, place, final; each ≈ 0.6 s to render)
     video: str = "none"  # none | failures | all: a trial writes execution.mp4 (failures: only when not placed)
     video_fps: float = 10.0  # frames per simulated second

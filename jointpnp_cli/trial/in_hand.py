@@ -1,0 +1,108 @@
+"""The check of the carried object before the descent: sense it in the hand, and re-plan the release when it
+would land off the plan's placement.
+
+A grasp can turn or slip in the hand during the lift and the transfer (the speed run at 3a39fc4: in-hand turn
+median 14°, up to 65°); a placement planned for the grasp as closed then lands tilted or shifted, and an object
+released tilted falls over or is let go loudly. After the transfer, :func:`in_hand_adjuster`'s callback:
+
+1. senses the object with every scene camera, the robot left where it is (:func:`~jointpnp_cli.perception.sense.
+   sense_held`: the fingers hide part of it);
+2. registers the pick-time cloud to it (:func:`~jointpnp_cli.mapping.tracking.register`) by ICP from the guess
+   that the object moved with the palm since the close (the palm's poses come from the arm's joints, never from the
+   simulator's object); of the object frames equivalent under the half turns of its box, the one nearest the guess
+   is its pose now (a box turned by a half turn fits its cloud as well); that gives the palm's pose in it;
+3. computes where the planned release would put it (the plan's palm at place with the sensed grasp) and, when that
+   is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place``, plans a release
+   that puts it there (:func:`~jointpnp_cli.motion.pick_place.plan_release`).
+
+Anything short of a registered pose and a full re-planned release keeps the motion's own release. What happened is
+an :class:`InHandCheck` (``outcome.json``'s ``in_hand_check``).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.execution.execute import Adjust
+from jointpnp_cli.geometry import Pose, invert_transform
+from jointpnp_cli.mapping.tracking import register
+from jointpnp_cli.motion.pick_place import plan_release
+from jointpnp_cli.motion.trajectory import ReleaseMotion
+from jointpnp_cli.perception.sense import Observation, sense_held
+from jointpnp_cli.planning.request import PlanRequest
+from jointpnp_cli.planning.result import PickPlacePlan
+from jointpnp_cli.sim.world import World
+
+
+@dataclass(frozen=True)
+class InHandCheck:
+    """What the check before the descent found and did. ``n_points``: the object's points seen in the hand;
+    ``fitness``: of the registration; ``landing_deg``/``landing_m``: how far the planned release would put the object
+    from the plan's placement (turn, shift of its centre) with the grasp as sensed; ``adjusted``: the release was
+    re-planned; else ``reason`` why not (``within_tolerance``, ``not_registered`` or the motion failure's reason);
+    ``time_s``: sensing, registration and re-planning."""
+
+    n_points: int
+    fitness: float
+    landing_deg: float
+    landing_m: float
+    adjusted: bool
+    reason: str
+    time_s: float
+
+    def to_json(self) -> dict[str, Any]:
+        return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in asdict(self).items()}
+
+
+def landing_error(palm_in_object_planned: np.ndarray, palm_in_object_now: np.ndarray) -> tuple[float, float]:
+    """``(deg, m)``: the turn and centre shift of where the planned release puts an object grasped at
+    ``palm_in_object_now`` (4, 4) instead of the planned grasp: E = A_planned · A_now⁻¹ in the object frame."""
+    err = palm_in_object_planned @ invert_transform(palm_in_object_now)
+    cos = (np.trace(err[:3, :3]) - 1.0) / 2.0
+    return float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))), float(np.linalg.norm(err[:3, 3]))
+
+
+HALF_TURNS = tuple(np.diag(d) for d in ((1, 1, 1, 1), (1, -1, -1, 1), (-1, 1, -1, 1), (-1, -1, 1, 1)))
+
+
+def nearest_equivalent(pose: np.ndarray, guess: np.ndarray) -> np.ndarray:
+    """Of ``pose`` (4, 4) and its box's half turns about its own axes, the one whose rotation is nearest ``guess``'s."""
+    options = [pose @ h for h in HALF_TURNS]
+    return min(options, key=lambda p: -np.trace(guess[:3, :3].T @ p[:3, :3]))
+
+
+def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, request: PlanRequest, cfg: Config,
+                     seed: int, stack: tuple[str, ...], log: list[InHandCheck]) -> Adjust:  # fmt: skip
+    """The execution's ``adjust`` callback for ``plan`` (see the module docstring); appends its check to ``log``."""
+    pipe = cfg.pipeline
+
+    def adjust(q_now: np.ndarray, palm_close: Pose, palm_now: Pose) -> ReleaseMotion | None:
+        start = time.perf_counter()
+
+        def done(fitness: float, n: int, error: tuple[float, float], reason: str) -> None:
+            log.append(InHandCheck(n, fitness, *error, not reason, reason, time.perf_counter() - start))
+
+        fresh = sense_held(world, cfg, np.random.default_rng(seed), obs.pick)
+        guess = palm_now.matrix() @ invert_transform(palm_close.matrix())
+        moved, reg = register(obs.Z_O, guess, fresh)
+        if not reg.registered:
+            done(reg.fitness, len(fresh), (math.nan, math.nan), "not_registered")
+            return None
+        assert plan.object_pick is not None and plan.palm_in_object is not None
+        object_now = nearest_equivalent(moved @ np.asarray(plan.object_pick), guess @ np.asarray(plan.object_pick))
+        palm_in_object = invert_transform(object_now) @ palm_now.matrix()
+        error = landing_error(np.asarray(plan.palm_in_object), palm_in_object)
+        if error[0] <= pipe.in_hand_tol_deg and error[1] <= pipe.in_hand_tol_m:
+            done(reg.fitness, len(fresh), error, "within_tolerance")
+            return None
+        release = plan_release(plan, request, obs, q_now, palm_in_object, cfg, seed, stack)
+        done(reg.fitness, len(fresh), error, "" if isinstance(release, ReleaseMotion) else release.reason)
+        return release if isinstance(release, ReleaseMotion) else None
+
+    return adjust

@@ -1,0 +1,51 @@
+"""Where the planned release puts an object whose grasp turned or slipped in the hand, and which of a box's
+equivalent poses is its pose (trial/in_hand.py)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from jointpnp_cli.geometry import invert_transform
+from jointpnp_cli.trial.in_hand import InHandCheck, landing_error, nearest_equivalent
+
+
+def pose(rotvec: tuple[float, float, float], shift: tuple[float, float, float]) -> np.ndarray:
+    out = np.eye(4)
+    out[:3, :3] = Rotation.from_rotvec(rotvec).as_matrix()
+    out[:3, 3] = shift
+    return out
+
+
+def test_landing_error_is_the_turn_and_shift_of_the_object_at_the_planned_palm() -> None:
+    planned = pose((0.3, -1.2, 0.5), (0.02, -0.01, 0.09))  # the palm in the object frame, as planned
+    assert landing_error(planned, planned) == pytest.approx((0.0, 0.0), abs=1e-6)
+    # the object turned 12° about some axis and moved 7 mm in the palm frame
+    slip = pose(tuple(math.radians(12.0) * np.array([0.6, 0.0, 0.8])), (0.0, 0.007, 0.0))
+    now = planned @ slip
+    deg, m = landing_error(planned, now)
+    assert deg == pytest.approx(12.0, abs=1e-6)
+    # check against the definition: the palm at the planned place holds the object at place · planned · now⁻¹
+    place = pose((0.0, 0.0, 0.4), (0.6, 0.4, 0.1))
+    landed = place @ planned @ invert_transform(now)
+    assert m == pytest.approx(float(np.linalg.norm(landed[:3, 3] - place[:3, 3])), abs=1e-9)
+
+
+def test_an_in_hand_check_writes_json_without_nans() -> None:
+    check = InHandCheck(120, 0.8, math.nan, math.nan, False, "not_registered", 0.4)
+    assert check.to_json() == {"n_points": 120, "fitness": 0.8, "landing_deg": None, "landing_m": None,
+                               "adjusted": False, "reason": "not_registered", "time_s": 0.4}  # fmt: skip
+
+
+def test_of_a_box_pose_and_its_half_turns_the_one_nearest_the_guess_is_taken() -> None:
+    guess = pose((0.1, 0.2, 0.9), (0.5, 0.3, 0.2))
+    near = guess @ pose((0.0, math.radians(20.0), 0.0), (0.0, 0.0, 0.0))  # turned 20° in the hand
+    flipped = near @ pose((0.0, 0.0, math.pi), (0.0, 0.0, 0.0))  # what ICP may find for a box: a half turn away
+    np.testing.assert_allclose(nearest_equivalent(flipped, guess), near, atol=1e-12)
+    np.testing.assert_allclose(nearest_equivalent(near, guess), near, atol=1e-12)
+    for axis in np.eye(3):  # about any of its axes; the centre stays
+        other = near @ pose(tuple(math.pi * axis), (0.0, 0.0, 0.0))
+        np.testing.assert_allclose(nearest_equivalent(other, guess), near, atol=1e-12)
