@@ -27,31 +27,30 @@ runner = CliRunner()
 pytestmark = pytest.mark.sim
 
 
-# Released but not kept: the quickstart's sugar box (joint) and the pudding box with sequential fall over when the
-# fingers open (measured at 3a39fc4; both placed at 925998b, whose plans differ from these by a few mrad per joint),
-# as the pudding box with joint has since 68c1978 (not run here) — the release failure of issue 14, reported there.
 CASES = [(QUICKSTART, "joint"), *((PUDDING, m) for m in METHOD_NAMES if m != "joint")]
-FELL_OVER = {(QUICKSTART, "joint"), (PUDDING, "sequential")}
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize(("scene", "method"), CASES, ids=[f"{s.stem.split('_')[-1]}-{m}" for s, m in CASES])
 def test_a_box_is_grasped_carried_and_released(scene: Path, method: str, tmp_path: Path) -> None:
     """The quickstart (`make run`: its tall thin sugar box, joint), and a pudding box in the same scene with the
-    baselines: sensed, planned, moved, carried to the place and released in physics; placed upright near the
-    target, or (the cases of ``FELL_OVER``) fallen over after the release, nothing else."""
+    baselines: sensed, planned, moved, carried to the place (the grasp checked in the hand before the descent) and
+    released in physics; placed upright near the target. (At 3a39fc4, before the in-hand check, the quickstart's
+    sugar box and the pudding box with sequential fell over as the fingers opened.)"""
     video = ["--video", "pipeline.video_width=160", "pipeline.video_height=120"] if scene == QUICKSTART else []
     result = runner.invoke(app, ["plan", str(scene), "--method", method, "--out", str(tmp_path), *video, *SMALL])
-    placed = (scene, method) not in FELL_OVER
-    assert result.exit_code == (0 if placed else 1), result.output
+    assert result.exit_code == 0, result.output
     outcome = json.loads((tmp_path / "outcome.json").read_text())
     assert outcome["status"] == "ok"
-    assert outcome["grasp_success"] and outcome["place_success"] == placed
-    assert (outcome["failure_stage"], outcome["failure_reason"]) == (("", "") if placed else ("place", "fell_over"))
-    assert 0.5 < outcome["planned_likelihood"] <= 1.0 and (outcome["placement_likelihood"] > 0.5) == placed
+    assert outcome["grasp_success"] and outcome["place_success"]
+    assert (outcome["failure_stage"], outcome["failure_reason"]) == ("", "")
+    assert 0.5 < outcome["planned_likelihood"] <= 1.0 and outcome["placement_likelihood"] > 0.5
     assert set(COLUMNS) <= set(outcome)
     judged = outcome["outcome"]
-    assert judged["lifted_m"] >= 0.05 and (judged["tilt_deg"] < 20.0) == placed
+    assert judged["lifted_m"] >= 0.05 and judged["tilt_deg"] < 20.0
+    check = outcome["in_hand_check"]  # the object was seen in the hand and its landing estimated
+    assert check["n_points"] >= 100 and check["fitness"] > 0.5 and check["landing_deg"] >= 0.0, check
+    assert check["adjusted"] == (check["reason"] == ""), check
     phases = [p["name"] for p in outcome["execution"]["phases"]]
     assert phases[:4] == ["to_pregrasp", "approach", "close", "lift"] and {"open", "retract"} <= set(phases)
     for name in (*PICTURES, "plan.json", "config.yaml"):
