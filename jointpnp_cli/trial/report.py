@@ -12,6 +12,7 @@ from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.trial.record import TrialStatus
 
 if TYPE_CHECKING:
+    from jointpnp_cli.trial.in_hand import InHandCheck
     from jointpnp_cli.trial.record import Trial
 
 
@@ -83,10 +84,21 @@ def print_outcome(result: Trial, console: Any) -> None:
         table.add_row("plans tried for motion", f"{rec.plans_tried}" + (f" ({tries})" if tries else ""))
     if result.motion is not None and not result.steps:
         table.add_row("motion (s)", ", ".join(f"{k} {v:.2f}" for k, v in result.motion.times.items()))
+    if result.in_hand and not result.steps:
+        table.add_row("in-hand check", in_hand_line(result.in_hand[0]))
     stages = {"plan": rec.plan_time_s, "motion": rec.motion_time_s, "execute": rec.exec_time_s,
               "total": rec.total_time_s}  # fmt: skip
     table.add_row("times (s)", ", ".join(f"{k} {v:.2f}" for k, v in stages.items() if not math.isnan(v)))
     console.print(table)
+
+
+def in_hand_line(check: InHandCheck) -> str:
+    """The in-hand check in words: what the release would have missed by, and what was done."""
+    seen = f"{check.n_points} points, fitness {check.fitness:.2f}"
+    if math.isnan(check.landing_deg):
+        return f"{check.reason} ({seen}): the planned release"
+    miss = f"would land {check.landing_deg:.1f}° / {check.landing_m * 1e3:.0f} mm off"
+    return f"{miss}: {'release re-planned' if check.adjusted else check.reason + ', the planned release'} ({seen})"
 
 
 def print_steps(result: Trial, console: Any) -> None:

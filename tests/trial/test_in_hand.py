@@ -11,6 +11,7 @@ from scipy.spatial.transform import Rotation
 
 from jointpnp_cli.geometry import invert_transform
 from jointpnp_cli.trial.in_hand import InHandCheck, landing_error, nearest_equivalent
+from jointpnp_cli.trial.report import in_hand_line
 
 
 def pose(rotvec: tuple[float, float, float], shift: tuple[float, float, float]) -> np.ndarray:
@@ -34,10 +35,15 @@ def test_landing_error_is_the_turn_and_shift_of_the_object_at_the_planned_palm()
     assert m == pytest.approx(float(np.linalg.norm(landed[:3, 3] - place[:3, 3])), abs=1e-9)
 
 
-def test_an_in_hand_check_writes_json_without_nans() -> None:
+def test_an_in_hand_check_writes_json_without_nans_and_reads_in_words() -> None:
     check = InHandCheck(120, 0.8, math.nan, math.nan, False, "not_registered", 0.4)
     assert check.to_json() == {"n_points": 120, "fitness": 0.8, "landing_deg": None, "landing_m": None,
                                "adjusted": False, "reason": "not_registered", "time_s": 0.4}  # fmt: skip
+    assert in_hand_line(check) == "not_registered (120 points, fitness 0.80): the planned release"
+    adjusted = InHandCheck(900, 0.95, 15.72, 0.0144, True, "", 2.0)
+    assert in_hand_line(adjusted) == "would land 15.7° / 14 mm off: release re-planned (900 points, fitness 0.95)"
+    kept = InHandCheck(900, 0.95, 48.4, 0.028, False, "no_ik_preplace", 2.0)
+    assert in_hand_line(kept).startswith("would land 48.4° / 28 mm off: no_ik_preplace, the planned release")
 
 
 def test_of_a_box_pose_and_its_half_turns_the_one_nearest_the_guess_is_taken() -> None:
