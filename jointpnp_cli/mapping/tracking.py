@@ -36,6 +36,7 @@ MIN_FITNESS = 0.3  # fraction of the model's points with a fresh point within SC
 MAX_CORRECTION = 0.3  # m: a larger correction of the guess is not believed (the object left the table)
 START_YAWS = tuple(k * math.pi / 4 for k in range(-3, 5))  # rad: turns tried about the fresh cloud's centre
 FITNESS_MARGIN = 0.02  # another start must fit this much better than the guess's own to be taken
+ROUND_DIGITS = 9  # decimals kept of an ICP result (rad, m): below open3d's run-to-run noise, far below its accuracy
 
 
 @dataclass(frozen=True)
@@ -127,7 +128,19 @@ def _icp(src: np.ndarray, dst: np.ndarray, T0: np.ndarray) -> tuple[np.ndarray, 
                                       reg.ICPConvergenceCriteria(max_iteration=ICP_ITERATIONS))  # fmt: skip
         T = np.asarray(result.transformation, dtype=np.float64)
     score = reg.evaluate_registration(source, target, SCORE_DISTANCE, T)
-    return T, float(score.fitness), float(score.inlier_rmse)
+    return _rounded(T), float(score.fitness), round(float(score.inlier_rmse), ROUND_DIGITS)
+
+
+def _rounded(T: np.ndarray) -> np.ndarray:
+    """``T`` with its rotation vector (rad) and translation (m) rounded to ``ROUND_DIGITS`` decimals: open3d's ICP
+    differs between runs of the same inputs in the last bits (measured: 4e-16), which physics would amplify; the
+    same inputs must give the same registration."""
+    from scipy.spatial.transform import Rotation
+
+    out = np.eye(4)
+    out[:3, :3] = Rotation.from_rotvec(np.round(Rotation.from_matrix(T[:3, :3]).as_rotvec(), ROUND_DIGITS)).as_matrix()
+    out[:3, 3] = np.round(T[:3, 3], ROUND_DIGITS)
+    return out
 
 
 def registration_error(

@@ -46,15 +46,18 @@ def same(a: dict[str, Any], b: dict[str, Any]) -> list[str]:
 
 
 def outcome(folder: Path) -> dict[str, Any]:
-    """A trial folder's ``outcome.json`` without what is measured in seconds (execution phases, motion times)."""
+    """A trial folder's ``outcome.json`` without what is measured in seconds (execution phases, motion times, the
+    in-hand check's ``time_s``)."""
     data = json.loads((folder / "outcome.json").read_text())
     steps = data.pop("steps") if isinstance(data.get("steps"), list) else []
     drop = ("execution", "motion_times_s", "sdf_check")
     timed = ("time", "wall", "files")
-    data["steps_json"] = [
-        {k: v for k, v in s.items() if k not in drop and not any(t in k for t in timed)} for s in steps
-    ]
-    return {k: v for k, v in data.items() if k not in drop}
+
+    def untimed(s: dict[str, Any]) -> dict[str, Any]:
+        return {k: (untimed(v) if isinstance(v, dict) else v) for k, v in s.items() if not any(t in k for t in timed)}
+
+    data["steps_json"] = [untimed({k: v for k, v in s.items() if k not in drop}) for s in steps]
+    return untimed({k: v for k, v in data.items() if k not in drop})
 
 
 @pytest.mark.sim
