@@ -172,7 +172,7 @@ RANGES: dict[str, Range] = {
     "motion.margin": _nonneg(M), "motion.orientation_tol": _pos(RAD), "motion.constrained_delta": _pos(RAD),
     "motion.search_clearance": _nonneg(M), "motion.pregrasp_offset": _nonneg(M), "motion.lift": _nonneg(M),
     "motion.preplace_offset": _nonneg(M), "motion.retract": _nonneg(M), "motion.straight_step": _pos(M),
-    "motion.place_touch": _nonneg(M), "motion.seed": SEED,
+    "motion.place_touch": _nonneg(M), "motion.release_reach": _nonneg(M), "motion.seed": SEED,
     "execution.joint_speed": _pos("rad/s"), "execution.free_joint_speed": _pos("rad/s"),
     "execution.straight_speed": _pos("m/s"),
     "execution.arm_force_scale": _pos(), "execution.position_gain": _pos(), "execution.velocity_gain": _nonneg(),

@@ -26,6 +26,7 @@ import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -137,23 +138,65 @@ def plan_release(plan: Any, scene: Any, obs: Any, q_now: JointVector, palm_in_ob
     the transfer; the plan's grasp turned or slipped in the hand), so that the object lands at the plan's
     ``object_place``: the palm there by IK from the plan's ``q_place``, the straight descent and retract from it, and
     a free ``adjust`` motion from ``q_now`` (the transfer's end) to the new pre-place, the object attached as sensed.
-    Same perceived world and relaxations as :func:`plan_pick_place`."""
+    Same perceived world and relaxations as :func:`plan_pick_place`.
+
+    A placement at the reach's edge may put the corrected palm out of reach (the plan's own palm just within it), and
+    a corrected palm turned about the vertical may hit a neighbour with the open hand: then other landings of the
+    object, upright as planned, are tried (:func:`release_landings`, up to ``motion.release_reach`` nearer the base);
+    the first with IK, descent and retract is taken (the last one's failure else)."""
     mcfg, stages = cfg.motion if isinstance(cfg, Config) else cfg, _Stages()
-    palm = np.asarray(plan.object_place) @ palm_in_object
     with _checker(plan, scene, obs, cfg, stages) as ch:
         try:
             mp = MotionPlanner(ch, mcfg, seed)
-            q_place = stages.run("descend", lambda: _ik(ch, np.asarray(plan.q_place, dtype=float), palm))
-            touch = _place_touch(scene, support, mcfg)
-            ch.detach(plan.object_place)
-            retract = _retract(mp, stages, q_place, obs.pick, touch)
-            ch.attach(q_place, palm_in_object)
-            descend = _descend(mp, stages, q_place, touch)
+            shift, descend, retract = _release_end(mp, stages, plan, scene, obs, palm_in_object, support)
             adjust = stages.run("adjust", lambda: mp.free(np.asarray(q_now), descend[0], "no_motion_to_preplace"))
         except _StageFailure as exc:
             return exc.failure
     return ReleaseMotion(Segment("adjust", adjust), Segment("descend", descend, True, mcfg.preplace_offset),
-                         Segment("retract", retract, True, mcfg.retract), dict(stages.times))  # fmt: skip
+                         Segment("retract", retract, True, mcfg.retract), dict(stages.times), shift)  # fmt: skip
+
+
+RELEASE_REACH_STEP = 0.005  # m: plan_release's landings toward the base
+
+
+def release_landings(plan: Any, palm_in_object: np.ndarray, reach: float) -> Iterator[tuple[float, np.ndarray]]:
+    """``(shift, object pose)`` of the landings :func:`plan_release` tries, in order: the plan's ``object_place``,
+    then the same turned about the vertical so that the palm keeps the plan's heading (a grasp turned in the hand
+    about the vertical; the hand then clears the neighbours as planned), each moved toward the robot's base (the
+    world origin) by ``RELEASE_REACH_STEP`` at a time up to ``reach`` m."""
+    place = np.asarray(plan.object_place, dtype=float)
+    inward = -place[:3, 3] * np.array([1.0, 1.0, 0.0])
+    inward /= max(float(np.linalg.norm(inward)), 1e-9)
+    m = (place @ palm_in_object)[:3, :3] @ (place @ np.asarray(plan.palm_in_object))[:3, :3].T
+    yaw = float(np.arctan2(m[0, 1] - m[1, 0], m[0, 0] + m[1, 1]))  # argmax over θ of trace(Rz(θ) · m)
+    c, s = np.cos(yaw), np.sin(yaw)
+    turned = place.copy()
+    turned[:3, :3] = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ place[:3, :3]
+    poses = (place, turned) if abs(yaw) > np.radians(1.0) else (place,)
+    for shift in np.arange(0.0, reach + 1e-9, RELEASE_REACH_STEP):
+        for pose in poses:
+            landing = pose.copy()
+            landing[:3, 3] += shift * inward
+            yield float(shift), landing
+
+
+def _release_end(mp: MotionPlanner, stages: _Stages, plan: Any, scene: Any, obs: Any, palm_in_object: np.ndarray,
+                 support: tuple[str, ...]) -> tuple[float, np.ndarray, np.ndarray]:  # fmt: skip
+    """``(shift, descend, retract)`` of :func:`plan_release`'s first landing that works (the last failure else)."""
+    ch, q_seed = mp.checker, np.asarray(plan.q_place, dtype=float)
+    touch = _place_touch(scene, support, mp.cfg)
+    failure: _StageFailure | None = None
+    for shift, landing in release_landings(plan, palm_in_object, mp.cfg.release_reach):
+        try:
+            q_place = stages.run("descend", partial(_ik, ch, q_seed, landing @ palm_in_object))
+            ch.detach(landing)
+            retract = _retract(mp, stages, q_place, obs.pick, touch)
+            ch.attach(q_place, palm_in_object)
+            return shift, _descend(mp, stages, q_place, touch), retract
+        except _StageFailure as exc:
+            failure = exc
+    assert failure is not None
+    raise failure
 
 
 @contextmanager

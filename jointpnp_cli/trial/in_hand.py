@@ -46,7 +46,8 @@ class InHandCheck:
     ``fitness``: of the registration; ``landing_deg``/``landing_m``: how far the planned release would put the object
     from the plan's placement (turn, shift of its centre) with the grasp as sensed; ``adjusted``: the release was
     re-planned; else ``reason`` why not (``within_tolerance``, ``not_registered`` or the motion failure's reason);
-    ``time_s``: sensing, registration and re-planning."""
+    ``time_s``: sensing, registration and re-planning; ``shift_m``: how much nearer the robot's base than planned
+    the re-planned release lands it (a placement at the reach's edge, see :func:`plan_release`)."""
 
     n_points: int
     fitness: float
@@ -55,6 +56,7 @@ class InHandCheck:
     adjusted: bool
     reason: str
     time_s: float
+    shift_m: float = 0.0
 
     def to_json(self) -> dict[str, Any]:
         return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in asdict(self).items()}
@@ -85,8 +87,8 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
     def adjust(q_now: np.ndarray, palm_close: Pose, palm_now: Pose) -> ReleaseMotion | None:
         start = time.perf_counter()
 
-        def done(fitness: float, n: int, error: tuple[float, float], reason: str) -> None:
-            log.append(InHandCheck(n, fitness, *error, not reason, reason, time.perf_counter() - start))
+        def done(fitness: float, n: int, error: tuple[float, float], reason: str, shift: float = 0.0) -> None:
+            log.append(InHandCheck(n, fitness, *error, not reason, reason, time.perf_counter() - start, shift))
 
         fresh = sense_held(world, cfg, np.random.default_rng(seed), obs.pick)
         guess = palm_now.matrix() @ invert_transform(palm_close.matrix())
@@ -102,7 +104,10 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
             done(reg.fitness, len(fresh), error, "within_tolerance")
             return None
         release = plan_release(plan, request, obs, q_now, palm_in_object, cfg, seed, stack)
-        done(reg.fitness, len(fresh), error, "" if isinstance(release, ReleaseMotion) else release.reason)
-        return release if isinstance(release, ReleaseMotion) else None
+        if not isinstance(release, ReleaseMotion):
+            done(reg.fitness, len(fresh), error, release.reason)
+            return None
+        done(reg.fitness, len(fresh), error, "", release.shift)
+        return release
 
     return adjust

@@ -98,7 +98,9 @@ def in_hand_line(check: InHandCheck) -> str:
     if math.isnan(check.landing_deg):
         return f"{check.reason} ({seen}): the planned release"
     miss = f"would land {check.landing_deg:.1f}° / {check.landing_m * 1e3:.0f} mm off"
-    return f"{miss}: {'release re-planned' if check.adjusted else check.reason + ', the planned release'} ({seen})"
+    moved = f", landing {check.shift_m * 1e3:.0f} mm nearer the base" if check.shift_m > 0 else ""
+    done = f"release re-planned{moved}" if check.adjusted else f"{check.reason}, the planned release"
+    return f"{miss}: {done} ({seen})"
 
 
 def print_steps(result: Trial, console: Any) -> None:

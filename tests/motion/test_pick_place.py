@@ -7,6 +7,7 @@ from __future__ import annotations
 import itertools
 from dataclasses import replace
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -14,7 +15,9 @@ import torch
 
 from jointpnp_cli.config.compose import compose
 from jointpnp_cli.geometry import invert_transform
-from jointpnp_cli.motion.pick_place import MotionFailure, plan_pick_place, plan_release
+from jointpnp_cli.motion.checker import MotionChecker
+from jointpnp_cli.motion.pick_place import MotionFailure, plan_pick_place, plan_release, release_landings
+from jointpnp_cli.motion.straight import palm_ik
 from jointpnp_cli.motion.trajectory import PickPlaceMotion, ReleaseMotion
 from jointpnp_cli.perception.sense import sense
 from jointpnp_cli.robot.kinematics import arm_kinematics
@@ -113,3 +116,70 @@ def test_plan_release_puts_an_object_turned_in_the_hand_where_the_plan_put_it(qu
     same = plan_release(plan, scene, obs, motion.transfer.end, np.asarray(plan.palm_in_object), cfg, seed=0)
     assert isinstance(same, ReleaseMotion)
     np.testing.assert_array_equal(same.descend.end, plan.q_place)
+
+
+def test_plan_release_at_the_reach_edge_lands_the_object_nearer_the_base(quickstart, tried) -> None:
+    """The quickstart's placement moved outward until the plan's own palm there is just out of reach (IK from the
+    last reachable configuration, 1 mm steps): the release lands the object ``shift`` nearer the robot's base,
+    upright as planned, within ``motion.release_reach``; with no reach allowed it is a ``no_ik_preplace`` failure."""
+    scene, cfg, _, obs = quickstart
+    _, plan, motion = first_motion(tried)
+    held, place = np.asarray(plan.palm_in_object), np.asarray(plan.object_place)
+    outward = place[:3, 3] * np.array([1.0, 1.0, 0.0]) / np.linalg.norm(place[:2, 3])
+    objects = {name: cloud.points for name, cloud in obs.objects.items()}
+    with MotionChecker.from_observation(scene.tables, objects, obs.pick, plan.object_pick, float(plan.preshape),
+                                        cfg.motion.margin, robot_spec(cfg.robot)) as ch:  # fmt: skip
+        q, d = np.asarray(plan.q_place, dtype=float), 0.0
+        while d < 0.5:
+            palm = moved(place, (d + 0.001) * outward) @ held
+            nxt = palm_ik(ch, q, palm[:3, 3], palm[:3, :3])
+            if nxt is None:
+                break
+            q, d = nxt, d + 0.001
+    assert d < 0.5, "the quickstart's placement moved 0.5 m outward is still in reach"
+    edge = replace(plan, object_place=moved(place, (d + 0.001) * outward), q_place=q)
+    release = plan_release(edge, scene, obs, motion.transfer.end, held, cfg, seed=0)
+    assert isinstance(release, ReleaseMotion), release
+    assert 0.0 < release.shift <= cfg.motion.release_reach
+    landed = robot_fk(cfg, release.descend.end) @ invert_transform(held)
+    np.testing.assert_allclose(landed, moved(edge.object_place, -release.shift * outward), atol=2e-4)
+    strict = replace(cfg, motion=replace(cfg.motion, release_reach=0.0))
+    failure = plan_release(edge, scene, obs, motion.transfer.end, held, strict, seed=0)
+    assert isinstance(failure, MotionFailure) and failure.reason == "no_ik_preplace"
+
+
+def moved(pose: np.ndarray, by: np.ndarray) -> np.ndarray:
+    out = pose.copy()
+    out[:3, 3] += by
+    return out
+
+
+def robot_fk(cfg, q: np.ndarray) -> np.ndarray:
+    return arm_kinematics(robot_spec(cfg.robot)).fk(torch.as_tensor(q)).numpy()
+
+
+def test_release_landings_keep_the_plans_palm_heading_then_move_toward_the_base() -> None:
+    """A grasp turned 20° in the hand about the upright object's vertical: the landings are the plan's place, then
+    the place turned so that the palm there has the plan's orientation exactly, then both moved toward the base
+    (the world origin) in ``RELEASE_REACH_STEP``s up to the reach."""
+    place = pose_z(0.3, (0.6, 0.4, 0.75))
+    planned = pose_z(0.0, (0.0, 0.0, 0.1)) @ np.array([[0.0, 0, 1, 0], [0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1]])
+    sensed = pose_z(np.radians(20.0), (0.0, 0.0, 0.0)) @ planned
+    plan = SimpleNamespace(object_place=place, palm_in_object=planned)
+    landings = list(release_landings(plan, sensed, 0.01))
+    assert [s for s, _ in landings] == pytest.approx([0.0, 0.0, 0.005, 0.005, 0.01, 0.01])
+    np.testing.assert_array_equal(landings[0][1], place)
+    np.testing.assert_allclose((landings[1][1] @ sensed)[:3, :3], (place @ planned)[:3, :3], atol=1e-12)
+    np.testing.assert_allclose(landings[1][1][:3, 3], place[:3, 3], atol=1e-12)
+    inward = -place[:3, 3] * np.array([1.0, 1.0, 0.0]) / np.linalg.norm(place[:2, 3])
+    for shift, landing in landings[2:]:
+        np.testing.assert_allclose(landing[:3, 3], place[:3, 3] + shift * inward, atol=1e-12)
+    assert len(list(release_landings(plan, planned, 0.01))) == 3  # no turn in the hand: no turned landings
+
+
+def pose_z(yaw: float, xyz: tuple[float, float, float]) -> np.ndarray:
+    c, s = np.cos(yaw), np.sin(yaw)
+    out = np.eye(4)
+    out[:3, :3] = [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]
+    out[:3, 3] = xyz
+    return out

@@ -38,10 +38,13 @@ def test_landing_error_is_the_turn_and_shift_of_the_object_at_the_planned_palm()
 def test_an_in_hand_check_writes_json_without_nans_and_reads_in_words() -> None:
     check = InHandCheck(120, 0.8, math.nan, math.nan, False, "not_registered", 0.4)
     assert check.to_json() == {"n_points": 120, "fitness": 0.8, "landing_deg": None, "landing_m": None,
-                               "adjusted": False, "reason": "not_registered", "time_s": 0.4}  # fmt: skip
+                               "adjusted": False, "reason": "not_registered", "time_s": 0.4,
+                               "shift_m": 0.0}  # fmt: skip
     assert in_hand_line(check) == "not_registered (120 points, fitness 0.80): the planned release"
     adjusted = InHandCheck(900, 0.95, 15.72, 0.0144, True, "", 2.0)
     assert in_hand_line(adjusted) == "would land 15.7° / 14 mm off: release re-planned (900 points, fitness 0.95)"
+    moved = InHandCheck(900, 0.95, 15.72, 0.0144, True, "", 2.0, 0.01)
+    assert "release re-planned, landing 10 mm nearer the base" in in_hand_line(moved)
     kept = InHandCheck(900, 0.95, 48.4, 0.028, False, "no_ik_preplace", 2.0)
     assert in_hand_line(kept).startswith("would land 48.4° / 28 mm off: no_ik_preplace, the planned release")
 

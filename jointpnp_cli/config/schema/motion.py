@@ -29,6 +29,8 @@ class MotionConfig:
     retract: float = 0.10  # m back along palm −x after release
     straight_step: float = 0.005  # m between the IK waypoints of a straight segment
     place_touch: float = 0.005  # m: near the place pose its table may be penetrated by ``margin`` plus this
+    release_reach: float = 0.05  # m: a re-planned release (motion.pick_place.plan_release) may land the object up to
+    # this nearer the robot's base where the corrected palm is out of reach (placements at the reach's edge)
     seed: int = 0  # OMPL's RNG seed is seed + the trial seed
 
 
