@@ -84,8 +84,9 @@ class StepInfo:
 
 StepHook = Callable[[StepInfo], None]
 # after the transfer: (the arm's commanded q, the palm's pose at the end of the close, the palm's pose now) → a
-# release re-planned for the object's sensed pose in the hand, or None to keep the motion's own
+# release re-planned for the object's sensed pose in the hand, or None to keep the motion's own (or the last one's)
 Adjust = Callable[[np.ndarray, Pose, Pose], ReleaseMotion | None]
+MAX_ADJUSTS = 5  # times ``adjust`` is asked at most (after the transfer, then after each re-planned release's move)
 
 
 # ----------------------------------------------------------------------------- the runner
@@ -337,7 +338,8 @@ def execute(world: World, motion: PickPlaceMotion, cfg: Config, pick: str, hook:
     motion's preshape. ``hook`` (if any) is called every ``hook_every`` physics steps (8: 30 Hz) with a
     :class:`StepInfo`, e.g. to draw a GUI or record video frames. ``adjust`` (if any) is asked after the transfer
     for a release re-planned from the object's sensed pose in the hand; its ``adjust`` segment then runs as phase
-    ``adjust`` and its descent and retract replace the motion's. Nothing is judged here: see
+    ``adjust`` and its descent and retract replace the motion's; it is asked again at the end of each such move
+    until it answers None (the last release stands). Nothing is judged here: see
     :func:`jointpnp_cli.execution.outcome.judge`.
     """
     assert world.robot_id is not None, "execution needs a world with a robot"
@@ -373,9 +375,14 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion, adjust: Adjust | None = N
     if not run.follow("transfer", motion.transfer):
         return
     close = run.records[[r.name for r in run.records].index("close")].palm
-    release = None if adjust is None or close is None else adjust(run.q_cmd, close, run.palm_pose())
-    if release is not None and not run.follow("adjust", release.adjust):
-        return
+    release: ReleaseMotion | None = None
+    for _ in range(MAX_ADJUSTS if adjust is not None and close is not None else 0):
+        assert adjust is not None and close is not None
+        if (again := adjust(run.q_cmd, close, run.palm_pose())) is None:
+            break
+        if not run.follow("adjust", again.adjust):
+            return
+        release = again
     descend, retract = (motion.descend, motion.retract) if release is None else (release.descend, release.retract)
     if not run.follow("descend", descend, guarded=True):
         return

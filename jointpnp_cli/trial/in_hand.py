@@ -15,8 +15,10 @@ released tilted falls over or is let go loudly. After the transfer, :func:`in_ha
    is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place``, plans a release
    that puts it there (:func:`~jointpnp_cli.motion.pick_place.plan_release`).
 
-Anything short of a registered pose and a full re-planned release keeps the motion's own release. What happened is
-an :class:`InHandCheck` (``outcome.json``'s ``in_hand_check``).
+Anything short of a registered pose and a full re-planned release keeps the motion's own release. After a re-planned
+release's ``adjust`` move the check runs again at the new pre-place (up to ``pipeline.in_hand_checks`` in all): the
+object may have turned further on the way. What happened is an :class:`InHandCheck` per check (``outcome.json``'s
+``in_hand_checks``).
 """
 
 from __future__ import annotations
@@ -81,25 +83,31 @@ def nearest_equivalent(pose: np.ndarray, guess: np.ndarray) -> np.ndarray:
 
 def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, request: PlanRequest, cfg: Config,
                      seed: int, stack: tuple[str, ...], log: list[InHandCheck]) -> Adjust:  # fmt: skip
-    """The execution's ``adjust`` callback for ``plan`` (see the module docstring); appends its check to ``log``."""
+    """The execution's ``adjust`` callback for ``plan`` (see the module docstring); appends each check to ``log``.
+    It checks at most ``pipeline.in_hand_checks`` times: after a re-planned release's move to its pre-place the
+    object is sensed again (it may have turned further on the way) against the grasp that release was planned for."""
     pipe = cfg.pipeline
+    assert plan.object_pick is not None and plan.palm_in_object is not None
+    expected = [np.asarray(plan.palm_in_object)]  # the grasp the release about to run was planned for
+    n_checks = len(log)
 
     def adjust(q_now: np.ndarray, palm_close: Pose, palm_now: Pose) -> ReleaseMotion | None:
+        if len(log) - n_checks >= pipe.in_hand_checks:
+            return None
         start = time.perf_counter()
 
         def done(fitness: float, n: int, error: tuple[float, float], reason: str, shift: float = 0.0) -> None:
             log.append(InHandCheck(n, fitness, *error, not reason, reason, time.perf_counter() - start, shift))
 
-        fresh = sense_held(world, cfg, np.random.default_rng(seed), obs.pick)
+        fresh = sense_held(world, cfg, np.random.default_rng(seed + len(log) - n_checks), obs.pick)
         guess = palm_now.matrix() @ invert_transform(palm_close.matrix())
         moved, reg = register(obs.Z_O, guess, fresh)
         if not reg.registered:
             done(reg.fitness, len(fresh), (math.nan, math.nan), "not_registered")
             return None
-        assert plan.object_pick is not None and plan.palm_in_object is not None
         object_now = nearest_equivalent(moved @ np.asarray(plan.object_pick), guess @ np.asarray(plan.object_pick))
         palm_in_object = invert_transform(object_now) @ palm_now.matrix()
-        error = landing_error(np.asarray(plan.palm_in_object), palm_in_object)
+        error = landing_error(expected[-1], palm_in_object)
         if error[0] <= pipe.in_hand_tol_deg and error[1] <= pipe.in_hand_tol_m:
             done(reg.fitness, len(fresh), error, "within_tolerance")
             return None
@@ -108,6 +116,7 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
             done(reg.fitness, len(fresh), error, release.reason)
             return None
         done(reg.fitness, len(fresh), error, "", release.shift)
+        expected.append(palm_in_object)
         return release
 
     return adjust

@@ -159,7 +159,7 @@ class Trial:
     plan: PickPlacePlan | None = None
     motion: PickPlaceMotion | None = None
     motion_failures: list[MotionFailure] = field(default_factory=list)
-    in_hand: list[InHandCheck] = field(default_factory=list)  # the check before the descent (at most one)
+    in_hand: list[InHandCheck] = field(default_factory=list)  # the checks before the descent
     execution: Execution | None = None
     outcome: Outcome | None = None
     files: list[Path] = field(default_factory=list)

@@ -31,7 +31,7 @@ def outcome_json(result: Trial) -> dict[str, Any]:
         out["execution"] = result.execution.to_json()
     if result.motion is not None:
         out["motion_times_s"] = result.motion.times
-    out["in_hand_check"] = result.in_hand[0].to_json() if result.in_hand else None
+    out["in_hand_checks"] = [check.to_json() for check in result.in_hand]
     out["motion_failures"] = [
         {"stage": f.stage, "reason": f.reason, "detail": f.detail} for f in result.motion_failures
     ]
@@ -84,8 +84,9 @@ def print_outcome(result: Trial, console: Any) -> None:
         table.add_row("plans tried for motion", f"{rec.plans_tried}" + (f" ({tries})" if tries else ""))
     if result.motion is not None and not result.steps:
         table.add_row("motion (s)", ", ".join(f"{k} {v:.2f}" for k, v in result.motion.times.items()))
-    if result.in_hand and not result.steps:
-        table.add_row("in-hand check", in_hand_line(result.in_hand[0]))
+    if not result.steps:
+        for k, check in enumerate(result.in_hand):
+            table.add_row("in-hand check" + (f" {k + 1}" if len(result.in_hand) > 1 else ""), in_hand_line(check))
     stages = {"plan": rec.plan_time_s, "motion": rec.motion_time_s, "execute": rec.exec_time_s,
               "total": rec.total_time_s}  # fmt: skip
     table.add_row("times (s)", ", ".join(f"{k} {v:.2f}" for k, v in stages.items() if not math.isnan(v)))

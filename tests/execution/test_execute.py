@@ -338,32 +338,42 @@ def test_an_adjusted_release_replaces_the_descent_and_the_retract(
 ) -> None:
     """After the transfer the execution asks ``adjust`` (with the commanded q and the palm's poses at the close and
     now) for a new release; the one returned here moves the box 4 cm back along y before the descent: it runs as
-    phase ``adjust`` and the box is placed there. Asked again and given None, the motion's own release runs."""
+    phase ``adjust``. Asked again at its end, a second one moves it 2 cm further; asked a third time and given None,
+    the second release runs and the box is placed where it put it. Given None at once, the motion's own runs."""
     asked: list[tuple[np.ndarray, Pose, Pose]] = []
-    place = palm_down((PLACE_XY[0], PLACE_XY[1] - 0.04), BOX_TOP + GAP + 0.004)
     start = quickstart.transfer.end
-    moved = ik_path(kin, line(raised(quickstart_place(kin, quickstart), OFFSET), raised(place, OFFSET), 0.01), start)
-    adjust = Segment("adjust", np.vstack([start, moved]))
-    descend = straight("descend", kin, adjust.end, raised(place, OFFSET), place)
-    back = place.copy()
-    back[:3, 3] -= OFFSET * place[:3, 0]
-    release = ReleaseMotion(adjust, descend, straight("retract", kin, descend.end, place, back))
+    first = release_to(kin, start, quickstart_place(kin, quickstart), -0.04)
+    second = release_to(kin, first.adjust.end, kin.fk(torch.as_tensor(first.descend.end)).numpy(), -0.06)
 
     def ask(q: np.ndarray, palm_close: Pose, palm_now: Pose) -> ReleaseMotion | None:
         asked.append((q, palm_close, palm_now))
-        return release
+        return (first, second, None)[len(asked) - 1]
 
     with executed(quickstart, cfg, adjust=ask) as r:
         ex, out = r.execution, r.outcome
         names = [p.name for p in ex.phases]
-        assert names[names.index("transfer") + 1] == "adjust" and ex.completed and out.place_success, out
-        assert abs(out.object_pose[1, 3] - (PLACE_XY[1] - 0.04)) < 0.02  # the box went where the new release put it
+        assert names[names.index("transfer") + 1 :][:3] == ["adjust", "adjust", "descend"], names
+        assert ex.completed and out.place_success, out
+        assert abs(out.object_pose[1, 3] - (PLACE_XY[1] - 0.06)) < 0.02  # where the last release put it
         (q, palm_close, palm_now), close = asked[0], ex.phase("close")
-        assert len(asked) == 1 and np.array_equal(q, start) and close is not None and close.palm is not None
+        assert len(asked) == 3 and np.array_equal(q, start) and close is not None and close.palm is not None
+        np.testing.assert_array_equal(asked[1][0], first.adjust.end)
         np.testing.assert_allclose(palm_close.position, close.palm.position)
         np.testing.assert_allclose(palm_now.position, kin.fk(torch.as_tensor(start)).numpy()[:3, 3], atol=0.003)
     with executed(quickstart, cfg, adjust=lambda *_: None) as r:
         assert [p.name for p in r.execution.phases] == PHASES and r.outcome.place_success
+
+
+def release_to(kin: ArmKinematics, start: np.ndarray, palm_from: np.ndarray, dy: float) -> ReleaseMotion:
+    """A release from ``start`` (the palm at ``palm_from``'s pre-place) to the box placed ``dy`` m along y from
+    the quickstart's place: an adjust at the pre-place height, the straight descent, the retract."""
+    place = palm_down((PLACE_XY[0], PLACE_XY[1] + dy), BOX_TOP + GAP + 0.004)
+    moved = ik_path(kin, line(raised(palm_from, OFFSET), raised(place, OFFSET), 0.01), start)
+    adjust = Segment("adjust", np.vstack([start, moved]))
+    descend = straight("descend", kin, adjust.end, raised(place, OFFSET), place)
+    back = place.copy()
+    back[:3, 3] -= OFFSET * place[:3, 0]
+    return ReleaseMotion(adjust, descend, straight("retract", kin, descend.end, place, back))
 
 
 def quickstart_place(kin: ArmKinematics, motion: PickPlaceMotion) -> np.ndarray:

@@ -48,9 +48,13 @@ def test_a_box_is_grasped_carried_and_released(scene: Path, method: str, tmp_pat
     assert set(COLUMNS) <= set(outcome)
     judged = outcome["outcome"]
     assert judged["lifted_m"] >= 0.05 and judged["tilt_deg"] < 20.0
-    check = outcome["in_hand_check"]  # the object was seen in the hand and its landing estimated
-    assert check["n_points"] >= 100 and check["fitness"] > 0.5 and check["landing_deg"] >= 0.0, check
-    assert check["adjusted"] == (check["reason"] == ""), check
+    checks = outcome["in_hand_checks"]  # the object was seen in the hand and its landing estimated
+    assert 1 <= len(checks) <= 2 and all(c["adjusted"] for c in checks[:-1]), checks
+    for check in checks:
+        assert check["n_points"] >= 100 and check["fitness"] > 0.5 and check["landing_deg"] >= 0.0, check
+        assert check["adjusted"] == (check["reason"] == ""), check
+    adjusts = [p["name"] for p in outcome["execution"]["phases"]].count("adjust")
+    assert adjusts == sum(c["adjusted"] for c in checks)
     phases = [p["name"] for p in outcome["execution"]["phases"]]
     assert phases[:4] == ["to_pregrasp", "approach", "close", "lift"] and {"open", "retract"} <= set(phases)
     for name in (*PICTURES, "plan.json", "config.yaml"):
