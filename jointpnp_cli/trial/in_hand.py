@@ -44,12 +44,13 @@ from jointpnp_cli.sim.world import World
 
 @dataclass(frozen=True)
 class InHandCheck:
-    """What the check before the descent found and did. ``n_points``: the object's points seen in the hand;
-    ``fitness``: of the registration; ``landing_deg``/``landing_m``: how far the planned release would put the object
-    from the plan's placement (turn, shift of its centre) with the grasp as sensed; ``adjusted``: the release was
-    re-planned; else ``reason`` why not (``within_tolerance``, ``not_registered`` or the motion failure's reason);
-    ``time_s``: sensing, registration and re-planning; ``shift_m``: how much nearer the robot's base than planned
-    the re-planned release lands it (a placement at the reach's edge, see :func:`plan_release`)."""
+    """What a check before the descent found and did. ``n_points``: the object's points seen in the hand;
+    ``fitness``: of the registration; ``landing_deg``/``landing_m``: how far the release about to run (the plan's,
+    or the last re-planned one) would put the object from where it was planned to (turn, shift of its centre) with
+    the grasp as sensed; ``adjusted``: the release was re-planned; else ``reason`` why not (``within_tolerance``,
+    ``not_registered`` or the motion failure's reason); ``time_s``: sensing, registration and re-planning;
+    ``shift_m``: how much nearer the robot's base than planned the re-planned release lands it (a placement at the
+    reach's edge, see :func:`plan_release`)."""
 
     n_points: int
     fitness: float
