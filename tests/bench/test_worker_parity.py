@@ -47,14 +47,18 @@ def same(a: dict[str, Any], b: dict[str, Any]) -> list[str]:
 
 def outcome(folder: Path) -> dict[str, Any]:
     """A trial folder's ``outcome.json`` without what is measured in seconds (execution phases, motion times, the
-    in-hand check's ``time_s``)."""
+    in-hand checks' ``time_s``)."""
     data = json.loads((folder / "outcome.json").read_text())
     steps = data.pop("steps") if isinstance(data.get("steps"), list) else []
     drop = ("execution", "motion_times_s", "sdf_check")
     timed = ("time", "wall", "files")
 
-    def untimed(s: dict[str, Any]) -> dict[str, Any]:
-        return {k: (untimed(v) if isinstance(v, dict) else v) for k, v in s.items() if not any(t in k for t in timed)}
+    def untimed(s: Any) -> Any:
+        if isinstance(s, list):
+            return [untimed(v) for v in s]
+        if not isinstance(s, dict):
+            return s
+        return {k: untimed(v) for k, v in s.items() if not any(t in k for t in timed)}
 
     data["steps_json"] = [untimed({k: v for k, v in s.items() if k not in drop}) for s in steps]
     return untimed({k: v for k, v in data.items() if k not in drop})
