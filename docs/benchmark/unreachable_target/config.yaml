@@ -346,6 +346,7 @@ motion:
   retract: 0.1
   straight_step: 0.005
   place_touch: 0.005
+  release_reach: 0.05
   seed: 0
 execution:
   joint_speed: 0.4
@@ -377,6 +378,7 @@ pipeline:
   in_hand_check: true
   in_hand_tol_deg: 3.0
   in_hand_tol_m: 0.005
+  in_hand_checks: 2
   pictures: final
   video: none
   video_fps: 10.0
