@@ -30,6 +30,7 @@ sim:
   physics:
     time_step: 0.004166666666666667
     solver_iterations: 150
+    free_solver_iterations: 50
     gravity: -9.81
     object_friction: 1.5
     hand_friction: 1.5
@@ -59,6 +60,17 @@ robot:
   name: iiwa7_reflex
   urdf: assets/iiwa7_reflex.urdf
   hand_urdf: assets/reflex_hand.urdf
+  grasp_frame:
+    name: palm
+    parent: ''
+    xyz:
+    - 0.0
+    - 0.0
+    - 0.0
+    rpy:
+    - 0.0
+    - 0.0
+    - 0.0
   arm_joints:
   - iiwa_joint_1
   - iiwa_joint_2
@@ -82,6 +94,21 @@ robot:
     - distal_1
     - distal_2
     - distal_3
+    geometry: reflex
+    control:
+      preshape_force: 5.0
+      close_target: 2.0
+      close_force: 2.0
+      close_velocity: 2.0
+      open_target: 0.0
+      open_force: 2.0
+      open_velocity: 1.0
+      relax_force: 0.1
+      release_angle: 0.5
+      release_velocity: 0.3
+      passive_friction: 0.003
+      passive_spring: 0.05
+      mount_force: 300.0
   self_collision_exclusions:
   - - iiwa_link_5
     - iiwa_link_7
@@ -97,6 +124,7 @@ robot:
   - 0.0
   - 0.0
   - -5.0
+  grasp_checkpoint: checkpoints/grasp_voxel.pt
 scenes:
   seed: 2024
   benchmark_scenes: 100
@@ -191,7 +219,7 @@ grasp:
         test_suite_urdfs: 0
       test_objects: 2
   data:
-    out_dir: data/grasps
+    out_dir: data/grasps/iiwa7_reflex
     seed: 0
     train_urdfs: 46
     train_primitives: 20
@@ -251,7 +279,7 @@ planning:
     mu_max: 100000000.0
     lambda_max: 100000000.0
     tol: 0.001
-    ftol: 0.01
+    ftol: 0.1
     xtol: 0.001
     stall_iters: 3
     inner_gtol: 1.0e-05
@@ -302,6 +330,7 @@ motion:
   max_checks: 60000
   constrained_max_checks: 15000
   simplify_checks: 3000
+  quick_checks: 3000
   time_limit: 120.0
   check_resolution: 0.002
   recheck_step: 0.01
@@ -317,9 +346,11 @@ motion:
   retract: 0.1
   straight_step: 0.005
   place_touch: 0.005
+  release_reach: 0.05
   seed: 0
 execution:
   joint_speed: 0.4
+  free_joint_speed: 0.8
   straight_speed: 0.05
   arm_force_scale: 1.0
   position_gain: 0.3
@@ -344,6 +375,10 @@ outcome:
   height_tol: 0.02
 pipeline:
   motion_retries: 3
+  in_hand_check: true
+  in_hand_tol_deg: 3.0
+  in_hand_tol_m: 0.005
+  in_hand_checks: 2
   pictures: final
   video: none
   video_fps: 10.0
