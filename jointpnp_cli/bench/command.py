@@ -9,6 +9,10 @@ refused (exit 2), only the cluster (``--workers``, ``--scheduler``) may differ.
 from __future__ import annotations
 
 import os
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -242,7 +246,7 @@ def benchmark(args: BenchmarkArgs, console: Console) -> Path:
     run.manifest["sessions"].append(session)
     write_manifest(run.run_dir, run.manifest)
     try:
-        with dask_client(workers, args.scheduler) as client:
+        with terminate_as_interrupt(), dask_client(workers, args.scheduler) as client:
             result = run_grid(tasks, run.run_dir / TRIALS, client, console)
     except KeyboardInterrupt:
         session.update(finished=now(), interrupted=True)
@@ -258,6 +262,25 @@ def benchmark(args: BenchmarkArgs, console: Console) -> Path:
     console.print(f"{result.written} trials written ({result.already} already there)", highlight=False)
     report(run.run_dir, console)
     return run.run_dir
+
+
+@contextmanager
+def terminate_as_interrupt() -> Iterator[None]:
+    """Inside the block a SIGTERM (``kill PID``) stops the driver as Ctrl-C does: the rows written stay, the
+    manifest says interrupted and the cluster's workers are closed, not left running. (A driver started in the
+    background by a non-interactive shell inherits SIGINT ignored, so ``kill`` is how such a run is stopped.)"""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def report(run_dir: Path, console: Console) -> list[Path]:
