@@ -118,7 +118,11 @@ class Execution:
         """How the pick object moved in the hand from the end of the close to the end of phase ``until``:
         ``(shift_m, turn_deg)`` of its pose in the palm frame (NaN without both phases). A placement planned for
         the grasp lands off by its value at touchdown."""
-        close, later = self.phase("close"), self.phase(until)
+        return self._in_hand_at(self.phase(until))
+
+    def _in_hand_at(self, later: PhaseRecord | None) -> tuple[float, float]:
+        """:meth:`in_hand_change` until the end of the record ``later``."""
+        close = self.phase("close")
         if close is None or later is None or close.palm is None or later.palm is None:
             return float("nan"), float("nan")
         a, b = in_palm(close.palm, close.poses[self.pick]), in_palm(later.palm, later.poses[self.pick])
@@ -129,18 +133,22 @@ class Execution:
         """How far (deg) the pick object's vertical axis turned from the start to the end of phase ``name`` (NaN
         when not reached): an object placed in the orientation it stood in (SE(2) tasks) touches down tilted by this
         (the in-hand turn about the vertical does not count)."""
-        later = self.phase(name)
+        return self._tilt_at(self.phase(name))
+
+    def _tilt_at(self, later: PhaseRecord | None) -> float:
+        """:meth:`tilt` at the end of the record ``later``."""
         if later is None:
             return float("nan")
         up_then = self.start_poses[self.pick].matrix()[2, :3]  # world z in the object frame
         up_now = later.poses[self.pick].matrix()[2, :3]
         return float(np.degrees(np.arccos(np.clip(up_then @ up_now, -1.0, 1.0))))
 
-    def _held(self, name: str) -> tuple[float, float]:
-        """:meth:`in_hand_change` until phase ``name`` if it comes at or after the close, else NaN."""
+    def _held(self, k: int) -> tuple[float, float]:
+        """:meth:`in_hand_change` until the end of phase record ``k`` if it comes at or after the close, else NaN
+        (by record, not by name: a phase such as ``adjust`` may run more than once)."""
         names = [p.name for p in self.phases]
-        held = "close" in names and names.index(name) >= names.index("close")
-        return self.in_hand_change(name) if held else (float("nan"), float("nan"))
+        held = "close" in names and k >= names.index("close")
+        return self._in_hand_at(self.phases[k]) if held else (float("nan"), float("nan"))
 
     def _after_touchdown(self) -> tuple[PhaseRecord, ...]:
         names = [p.name for p in self.phases]
@@ -158,6 +166,6 @@ class Execution:
             "peak_speed_m_s": self.peak_speed, "exploded": self.exploded,
             "release_peak_speed_m_s": self.release_peak_speed, "release_shift_m": self.release_shift,
             **dict(zip(IN_HAND, self.in_hand_change(), strict=True)), "touchdown_tilt_deg": self.tilt(),
-            "phases": [p.to_json() | dict(zip(IN_HAND, self._held(p.name), strict=True))
-                       | {"tilt_deg": self.tilt(p.name)} for p in self.phases],
+            "phases": [p.to_json() | dict(zip(IN_HAND, self._held(k), strict=True))
+                       | {"tilt_deg": self._tilt_at(p)} for k, p in enumerate(self.phases)],
         }  # fmt: skip

@@ -35,3 +35,15 @@ def test_in_hand_change_is_the_object_motion_in_the_palm_frame() -> None:
     assert [p["tilt_deg"] for p in out["phases"]] == [pytest.approx(0.0, abs=1e-6), pytest.approx(10.0, abs=1e-6)]
     no_touchdown = Execution("box", 0.0, {"box": box_close}, phases[:1], {"box": box_close})
     assert all(math.isnan(v) for v in (*no_touchdown.in_hand_change(), no_touchdown.tilt()))
+
+
+def test_a_phase_that_runs_twice_reports_each_run_s_own_tilt_and_in_hand_turn() -> None:
+    """Two ``adjust`` phases (a release re-planned twice): the per-phase values in the JSON are those at the end of
+    each run, not the first run's twice."""
+    palm = Pose(np.array([0.5, 0.0, 0.3]), quat_from_euler(0.0, math.pi / 2, 0.0))
+    upright = Pose(np.array([0.5, 0.0, 0.2]), quat_from_euler(0.0, 0.0, 0.0))
+    tilted = [Pose(np.array([0.5, 0.0, 0.2]), quat_from_euler(math.radians(a), 0.0, 0.0)) for a in (20.0, 6.0)]
+    phases = (_phase("close", palm, upright), _phase("adjust", palm, tilted[0]), _phase("adjust", palm, tilted[1]))
+    out = Execution("box", 0.0, {"box": upright}, phases, {"box": tilted[1]}).to_json()["phases"]
+    assert [p["tilt_deg"] for p in out] == [pytest.approx(a, abs=1e-6) for a in (0.0, 20.0, 6.0)]
+    assert [p["in_hand_turn_deg"] for p in out] == [pytest.approx(a, abs=1e-6) for a in (0.0, 20.0, 6.0)]
