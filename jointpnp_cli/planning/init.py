@@ -290,13 +290,16 @@ def reachable_places(
     per_grasp: int,
 ) -> list[PlaceInit]:
     """For grasp g (row g of ``grasps``) and its ranked ``candidates[g]``: the first ``per_grasp`` placements with
-    IK (seeded at the grasp's q, so place and grasp share the arm's posture when they can), in one IK batch."""
+    IK, in one IK batch, started from the grasp's q turned about the base toward the placement and keeping the
+    solution nearest it: place and grasp share the arm's posture where they can, so the transfer is mostly a turn
+    of the base, not a change of IK branch (those took 2–5 rad of the largest joint's travel)."""
     targets = [c.poses @ grasps.palm_in_object[g] for g, c in enumerate(candidates)]
-    seeds = [grasps.q[g].expand(len(c), -1) for g, c in enumerate(candidates)]
     sizes = [len(c) for c in candidates]
     like = grasps.q
     if sum(sizes) == 0:
         return [PlaceInit(like.new_zeros(0, kin.n), like.new_zeros(0, 4, 4), like.new_zeros(0)) for _ in candidates]
+    seeds = [kin.turned_about_base(q.expand(len(t), -1), kin.fk(q)[:2, 3].expand(len(t), 2), t[:, :2, 3])
+             for q, t in zip(grasps.q, targets, strict=True)]  # fmt: skip
     ik = kin.ik(torch.cat(targets), n_seeds=cfg.ik_seeds, generator=generator, q_seed=torch.cat(seeds))
     out = []
     for c, q, ok in zip(candidates, ik.q.split(sizes), ik.success.split(sizes), strict=True):

@@ -68,7 +68,9 @@ def sample_grasps(
 ) -> GraspSamples:
     """Up to ``wanted`` IK-feasible MDN grasps, ``cfg.grasp_samples`` draws per round shared by the components (the
     top and side modes). Each mode's grasps are ranked by grasp cost and the modes interleaved (best of each, then
-    the second of each, …), as the authors alternate the modes: the best grasp alone may not suit the placement."""
+    the second of each, …), as the authors alternate the modes: the best grasp alone may not suit the placement.
+    IK keeps, of its solutions, the one nearest the robot's home (so the arm reaches in its usual posture, and
+    :func:`~jointpnp_cli.planning.init.reachable_places` keeps it for the placement)."""
     k_modes = int(scorer.mixture.log_weights.shape[-1])
     kept: list[list[tuple[Tensor, Tensor]]] = [[] for _ in range(k_modes)]
     for _ in range(rounds):
@@ -77,7 +79,8 @@ def sample_grasps(
             palm = scene.object_pose @ _palm_matrices(g)
             ok = wrist_reachable(palm, hand)
             if ok.any():
-                ik = kin.ik(palm[ok], n_seeds=cfg.ik_seeds, generator=generator)
+                home = palm.new_tensor(kin.spec.home).expand(int(ok.sum()), -1)
+                ik = kin.ik(palm[ok], n_seeds=cfg.ik_seeds, generator=generator, q_seed=home)
                 kept[k].append((ik.q[ik.success], _preshape_of(g[ok][ik.success])))
         if sum(len(q) for mode in kept for q, _ in mode) >= wanted:
             break

@@ -106,6 +106,10 @@ class ArmKinematics:
         self._frame_idx = {name: self.chain.frame_to_idx[name] for name in self.frame_names}
         p0, pk_, pkk, tail, self._axes = _palm_terms(self.chain, self._frame_idx[spec.grasp_link])
         self._palm_terms = p0, pk_, pkk, tail
+        first = p0[0]  # the first joint turns the arm about the base's vertical when its axis is z through x = y = 0
+        axis = first[:3, :3] @ self._axes[0]
+        self.base_turns = bool(torch.allclose(axis.abs(), axis.new_tensor([0.0, 0.0, 1.0]), atol=1e-9)
+                               and float(first[:2, 3].abs().max()) < 1e-9)  # fmt: skip
 
     def _all_frames(self, q: Tensor) -> Tensor:
         """World transforms of every chain frame, ``[n_frames, N, 4, 4]`` for ``q`` [N, 7]."""
@@ -181,6 +185,20 @@ class ArmKinematics:
         u = torch.rand(n, self.n, generator=generator, dtype=self.dtype, device=device).to(self.device)
         lo, hi = self.lower + margin, self.upper - margin
         return lo + u * (hi - lo)
+
+    def turned_about_base(self, q: Tensor, from_xy: Tensor, to_xy: Tensor) -> Tensor:
+        """``q`` [..., n] with the first joint turned by the azimuth change (about the base's vertical) from the points
+        ``from_xy`` to ``to_xy`` [..., 2] (base frame, m): the same arm posture facing the other point. The turn is
+        taken the other way round (±2π) where that stays within the joint's limits, else clipped to them. ``q``
+        unchanged when the first joint's axis is not the base's vertical."""
+        if not self.base_turns:
+            return q
+        turn = torch.atan2(to_xy[..., 1], to_xy[..., 0]) - torch.atan2(from_xy[..., 1], from_xy[..., 0])
+        q0 = q[..., 0] + torch.remainder(turn + math.pi, 2 * math.pi) - math.pi
+        lo, hi = self.lower[0], self.upper[0]
+        other = q0 - 2 * math.pi * torch.sign(q0)
+        q0 = torch.where((q0 >= lo) & (q0 <= hi), q0, torch.where((other >= lo) & (other <= hi), other, q0))
+        return torch.cat([q0.clamp(lo, hi).unsqueeze(-1), q[..., 1:]], -1)
 
     def clamp(self, q: Tensor) -> Tensor:
         """``q`` [..., 7] projected onto the joint limits."""

@@ -14,6 +14,7 @@ from jointpnp_cli.geometry import invert_transform as invert
 from jointpnp_cli.planning.costs import task_cost
 from jointpnp_cli.planning.init import (
     LAYER_HEIGHT,
+    PlaceCandidates,
     collision_counts,
     direct_correlate,
     fft_correlate,
@@ -189,3 +190,39 @@ def test_reachable_places_have_ik_for_the_grasp(kin: ArmKinematics) -> None:
     palm = kin.fk(places.q)
     target = places.poses @ grasps.palm_in_object[0]
     assert float((palm[:, :3, 3] - target[:, :3, 3]).norm(dim=-1).max()) < 2e-3
+
+
+def test_a_placement_turned_about_the_base_keeps_the_grasps_arm_posture(kin: ArmKinematics) -> None:
+    """Place IK starts from the grasp's q turned by the azimuth change: for a palm at place that is the grasp's palm
+    turned about the base's vertical, the place q is the grasp's q with only the first joint turned (mod 2π within
+    its limits; from the grasp's q itself IK ends on another branch for a turn of 1 rad, 4.2 rad away)."""
+    scene, cfg, scorer = make_scene(), planning_config(), make_scorer()
+    q = side_grasp_q(kin)[None]
+    grasps = rank_grasps(scorer, scene, kin, q, q.new_tensor([0.3]))
+    for turn in (-2.0, -1.0, 1.0):
+        rz = torch.eye(4, dtype=F64)
+        rz[:2, :2] = torch.tensor([[math.cos(turn), -math.sin(turn)], [math.sin(turn), math.cos(turn)]], dtype=F64)
+        obj_place = rz @ scene.object_pose  # the object (and with it the grasp's palm) turned about the base
+        cands = PlaceCandidates(obj_place[None], obj_place.new_zeros(1))
+        places = reachable_places([cands], grasps, kin, cfg, torch.Generator().manual_seed(0), per_grasp=1)[0]
+        assert len(places) == 1
+        change = places.q[0] - q[0]
+        base = math.remainder(float(change[0]) - turn, 2 * math.pi)
+        assert abs(base) < 1e-6 and float(change[1:].abs().max()) < 1e-6, (turn, change)
+
+
+def test_grasp_ik_prefers_the_robots_home_posture(kin: ArmKinematics) -> None:
+    """Grasp IK keeps, among its solutions, the one nearest the robot's home: over 20 sampled grasps their
+    configurations are much nearer home than those the same palms get from random starts alone."""
+    scene, cfg, hand, scorer = make_scene(), planning_config(grasp_samples=48), make_hand(), make_scorer()
+    ours, random_starts = [], []
+    for seed in range(4):
+        gen = torch.Generator().manual_seed(seed)
+        samples = sample_grasps(scorer, scene, kin, hand, cfg, wanted=5, generator=gen)
+        again = kin.ik(kin.fk(samples.q), n_seeds=cfg.ik_seeds, generator=torch.Generator().manual_seed(100 + seed))
+        assert bool(again.success.all())
+        ours.append(samples.q)
+        random_starts.append(again.q)
+    home = ours[0].new_tensor(kin.spec.home)
+    near, far = ((torch.cat(q) - home).norm(dim=-1) for q in (ours, random_starts))
+    assert len(near) == 20 and float(near.mean()) < 0.75 * float(far.mean())

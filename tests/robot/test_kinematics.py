@@ -151,6 +151,27 @@ def test_ik_prefers_seed(kin: ArmKinematics) -> None:
     assert float((res.q - q_true).norm(dim=-1).max()) < 0.2
 
 
+def test_turned_about_base_is_the_same_posture_facing_the_other_point(kin: ArmKinematics) -> None:
+    """The iiwa's first joint turns the arm about the base's vertical: the palm of the turned q is the palm of q
+    turned by the azimuth change, taken the other way round when that stays within the limits, else clipped."""
+    assert kin.base_turns
+    q = kin.random_q(32, torch.Generator().manual_seed(3), margin=0.1)
+    palm = kin.fk(q)
+    turn = torch.linspace(-3.0, 3.0, 32, dtype=F64)
+    c, s = torch.cos(turn), torch.sin(turn)
+    to_xy = torch.stack([c * palm[:, 0, 3] - s * palm[:, 1, 3], s * palm[:, 0, 3] + c * palm[:, 1, 3]], -1)
+    turned = kin.turned_about_base(q, palm[:, :2, 3], to_xy)
+    assert bool((turned >= kin.lower).all() and (turned <= kin.upper).all())
+    assert torch.equal(turned[:, 1:], q[:, 1:])
+    rz = torch.zeros(32, 4, 4, dtype=F64)
+    rz[:, 0, 0], rz[:, 0, 1], rz[:, 1, 0], rz[:, 1, 1], rz[:, 2, 2], rz[:, 3, 3] = c, -s, s, c, 1.0, 1.0
+    exact = torch.remainder(turned[:, 0] - q[:, 0] - turn + math.pi, 2 * math.pi) - math.pi  # 0: the same pose
+    same = exact.abs() < 1e-12
+    assert bool(same.sum() >= 28 and ((turned[~same, 0] == kin.lower[0]) | (turned[~same, 0] == kin.upper[0])).all())
+    assert bool((turned[:, 0] - q[:, 0]).abs().max() > math.pi)  # some turned the other way round, within limits
+    assert torch.allclose(kin.fk(turned[same]), (rz @ palm)[same], atol=1e-9)
+
+
 def test_float32_instance() -> None:
     kin32 = ArmKinematics(dtype=torch.float32)
     q = torch.zeros(2, 7, dtype=torch.float32)
