@@ -4,8 +4,9 @@ Each scene is built and sensed once; every method then plans from the same obser
 methods differ only in their own work. Planning time = ``sdf`` (object SDF grids) + ``grasp_model`` (checkpoint
 load, one encoding of the view) + ``init`` (MDN grasps with IK, place prior, IK of placements) + ``solve`` (the
 augmented-Lagrangian solves). Printed per method: feasible share, median and spread (IQR, min–max) of planning
-time, median per stage, mean placement likelihood G and distance to the target of the feasible plans, and the
-ratio of the joint and sequential median planning times (issue 16).
+time, median per stage, mean placement likelihood G, distance to the target and largest joint change between
+the grasp and place configurations of the feasible plans, and the ratio of the joint and sequential median planning
+times (issue 16).
 
 BLAS threads: scipy's L-BFGS-B calls OpenBLAS on tiny matrices; this script sets ``OPENBLAS_NUM_THREADS=1``
 unless the environment sets it (before numpy is imported). Torch threads: ``planning.threads`` (default 1).
@@ -57,6 +58,14 @@ def target_distance(plan: PickPlacePlan, scene: SceneSpec) -> float:
     return float(np.hypot(*(plan.object_place[:2, 3] - np.asarray(scene.task.target.xy))))
 
 
+def joint_travel(plan: PickPlacePlan) -> float:
+    """The largest joint change (rad) between the plan's grasp and place configurations: what the transfer must
+    move (a free segment's duration grows with it)."""
+    if plan.q_grasp is None or plan.q_place is None:
+        return float("nan")
+    return float(np.abs(np.asarray(plan.q_place) - np.asarray(plan.q_grasp)).max())
+
+
 def summary(method: str, rows: list[tuple[PickPlacePlan, float]]) -> str:
     times = sorted(p.times["plan"] for p, _ in rows)
     feasible = [(p, d) for p, d in rows if p.feasible]
@@ -64,11 +73,12 @@ def summary(method: str, rows: list[tuple[PickPlacePlan, float]]) -> str:
     stages = " ".join(f"{s}={statistics.median(p.times[s] for p, _ in rows):.2f}" for s in STAGES)
     like = np.mean([p.placement_likelihood or 0.0 for p, _ in feasible]) if feasible else float("nan")
     dist = np.median([d for _, d in feasible]) if feasible else float("nan")
+    travel = np.median([joint_travel(p) for p, _ in feasible]) if feasible else float("nan")
     return (
         f"{method:10s} n={len(rows):2d} feasible={len(feasible) / len(rows):5.1%}  plan_s median={med:6.2f} "
         f"IQR=[{q1:.2f}, {q3:.2f}] range=[{times[0]:.2f}, {times[-1]:.2f}] mean={np.mean(times):.2f}±"
         f"{np.std(times):.2f}\n{'':10s} stage medians (s): {stages}   feasible: G mean={like:.3f} "
-        f"target distance median={dist:.3f} m"
+        f"target distance median={dist:.3f} m, largest joint change grasp→place median={travel:.2f} rad"
     )
 
 
