@@ -387,6 +387,13 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion, adjust: Adjust | None = N
     if not run.follow("descend", descend, guarded=True):
         return
     run.touchdown(descend)
+    if _release(run, descend, retract) and motion.to_home is not None:
+        run.follow("to_home", motion.to_home, empty=True)
+
+
+def _release(run: _Runner, descend: Segment, retract: Segment) -> bool:
+    """From touchdown: relax the squeeze, stop pressing, open the fingers gently, retract; False when blocked."""
+    ex, hand = run.ex, run.hand
     hand.relax()
     run.still("relax", ex.relax_s)
     run.unload(descend)
@@ -394,6 +401,4 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion, adjust: Adjust | None = N
     run.still("ease", hand.ease_open())
     hand.open()
     run.still("open", max(ex.open_s, hand.opening_time()))
-    retracted = run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))
-    if retracted and motion.to_home is not None:
-        run.follow("to_home", motion.to_home, empty=True)
+    return run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))

@@ -12,7 +12,9 @@ released tilted falls over or is let go loudly. After the transfer, :func:`in_ha
    simulator's object); of the object frames equivalent under the half turns of its box, the one nearest the guess
    is its pose now (a box turned by a half turn fits its cloud as well); that gives the palm's pose in it;
 3. computes where the planned release would put it (the plan's palm at place with the sensed grasp) and, when that
-   is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place``, plans a release
+   is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place``, or tilted more
+   than ``pipeline.in_hand_tilt_tol_deg`` from it (an object set down tilted drops onto its face when let go: the
+   release's loudness grows with the tilt, while a turn about the vertical costs nothing), plans a release
    that puts it there (:func:`~jointpnp_cli.motion.pick_place.plan_release`).
 
 Anything short of a registered pose and a full re-planned release keeps the motion's own release. After a re-planned
@@ -50,7 +52,8 @@ class InHandCheck:
     the grasp as sensed; ``adjusted``: the release was re-planned; else ``reason`` why not (``within_tolerance``,
     ``not_registered`` or the motion failure's reason); ``time_s``: sensing, registration and re-planning;
     ``shift_m``: how much nearer the robot's base than planned the re-planned release lands it (a placement at the
-    reach's edge, see :func:`plan_release`)."""
+    reach's edge, see :func:`plan_release`); ``landing_tilt_deg``: by how much of ``landing_deg`` the object's up
+    axis at the place would tilt."""
 
     n_points: int
     fitness: float
@@ -60,6 +63,7 @@ class InHandCheck:
     reason: str
     time_s: float
     shift_m: float = 0.0
+    landing_tilt_deg: float = math.nan
 
     def to_json(self) -> dict[str, Any]:
         return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in asdict(self).items()}
@@ -71,6 +75,14 @@ def landing_error(palm_in_object_planned: np.ndarray, palm_in_object_now: np.nda
     err = palm_in_object_planned @ invert_transform(palm_in_object_now)
     cos = (np.trace(err[:3, :3]) - 1.0) / 2.0
     return float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))), float(np.linalg.norm(err[:3, 3]))
+
+
+def landing_tilt(palm_in_object_planned: np.ndarray, palm_in_object_now: np.ndarray, up: np.ndarray) -> float:
+    """Degrees by which the planned release tilts the object's ``up`` axis (in its frame: world z at the place) when
+    it is grasped at ``palm_in_object_now`` instead of as planned: the angle between ``up`` and E ``up``."""
+    err = (palm_in_object_planned @ invert_transform(palm_in_object_now))[:3, :3]
+    u = up / np.linalg.norm(up)
+    return float(np.degrees(np.arccos(np.clip(u @ err @ u, -1.0, 1.0))))
 
 
 HALF_TURNS = tuple(np.diag(d) for d in ((1, 1, 1, 1), (1, -1, -1, 1), (-1, 1, -1, 1), (-1, -1, 1, 1)))
@@ -88,7 +100,8 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
     It checks at most ``pipeline.in_hand_checks`` times: after a re-planned release's move to its pre-place the
     object is sensed again (it may have turned further on the way) against the grasp that release was planned for."""
     pipe = cfg.pipeline
-    assert plan.object_pick is not None and plan.palm_in_object is not None
+    assert plan.object_pick is not None and plan.palm_in_object is not None and plan.object_place is not None
+    up = np.asarray(plan.object_place)[2, :3]  # world z in the object frame at the place
     expected = [np.asarray(plan.palm_in_object)]  # the grasp the release about to run was planned for
     n_checks = len(log)
 
@@ -97,19 +110,25 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
             return None
         start = time.perf_counter()
 
-        def done(fitness: float, n: int, error: tuple[float, float], reason: str, shift: float = 0.0) -> None:
-            log.append(InHandCheck(n, fitness, *error, not reason, reason, time.perf_counter() - start, shift))
+        def done(fitness: float, n: int, error: tuple[float, float, float], reason: str, shift: float = 0.0) -> None:
+            turn, off, tilt = error
+            log.append(InHandCheck(n, fitness, turn, off, not reason, reason, time.perf_counter() - start, shift,
+                                   tilt))  # fmt: skip
 
         fresh = sense_held(world, cfg, np.random.default_rng(seed + len(log) - n_checks), obs.pick)
         guess = palm_now.matrix() @ invert_transform(palm_close.matrix())
         moved, reg = register(obs.Z_O, guess, fresh)
         if not reg.registered:
-            done(reg.fitness, len(fresh), (math.nan, math.nan), "not_registered")
+            done(reg.fitness, len(fresh), (math.nan, math.nan, math.nan), "not_registered")
             return None
         object_now = nearest_equivalent(moved @ np.asarray(plan.object_pick), guess @ np.asarray(plan.object_pick))
         palm_in_object = invert_transform(object_now) @ palm_now.matrix()
-        error = landing_error(expected[-1], palm_in_object)
-        if error[0] <= pipe.in_hand_tol_deg and error[1] <= pipe.in_hand_tol_m:
+        error = (*landing_error(expected[-1], palm_in_object), landing_tilt(expected[-1], palm_in_object, up))
+        if (
+            error[0] <= pipe.in_hand_tol_deg
+            and error[1] <= pipe.in_hand_tol_m
+            and error[2] <= pipe.in_hand_tilt_tol_deg
+        ):
             done(reg.fitness, len(fresh), error, "within_tolerance")
             return None
         release = plan_release(plan, request, obs, q_now, palm_in_object, cfg, seed, stack)

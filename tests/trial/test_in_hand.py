@@ -10,7 +10,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from jointpnp_cli.geometry import invert_transform
-from jointpnp_cli.trial.in_hand import InHandCheck, landing_error, nearest_equivalent
+from jointpnp_cli.trial.in_hand import InHandCheck, landing_error, landing_tilt, nearest_equivalent
 from jointpnp_cli.trial.report import in_hand_line
 
 
@@ -35,11 +35,28 @@ def test_landing_error_is_the_turn_and_shift_of_the_object_at_the_planned_palm()
     assert m == pytest.approx(float(np.linalg.norm(landed[:3, 3] - place[:3, 3])), abs=1e-9)
 
 
+def test_landing_tilt_is_the_part_of_the_turn_that_tilts_the_up_axis_at_the_place() -> None:
+    planned = pose((0.3, -1.2, 0.5), (0.02, -0.01, 0.09))
+    place = pose((0.0, 0.0, 0.4), (0.6, 0.4, 0.1))  # upright: its up axis (world z in its frame) is its own z
+    up = place[2, :3]
+    for rotvec, tilt in (
+        ((0.0, 0.0, 0.3), 0.0),
+        ((0.05, 0.0, 0.0), math.degrees(0.05)),
+        ((0.0, -0.2, 0.0), math.degrees(0.2)),
+    ):
+        turn = pose(rotvec, (0.0, 0.0, 0.0))  # the object, at the planned palm, lands turned by this in its frame
+        now = invert_transform(turn) @ planned  # so that place · planned · now⁻¹ = place · turn
+        landed = place @ planned @ invert_transform(now)
+        assert landing_tilt(planned, now, up) == pytest.approx(tilt, abs=1e-6)
+        assert math.degrees(math.acos(np.clip(landed[2, 2], -1, 1))) == pytest.approx(tilt, abs=1e-6)
+        assert landing_error(planned, now)[0] == pytest.approx(math.degrees(np.linalg.norm(rotvec)), abs=1e-6)
+
+
 def test_an_in_hand_check_writes_json_without_nans_and_reads_in_words() -> None:
     check = InHandCheck(120, 0.8, math.nan, math.nan, False, "not_registered", 0.4)
     assert check.to_json() == {"n_points": 120, "fitness": 0.8, "landing_deg": None, "landing_m": None,
                                "adjusted": False, "reason": "not_registered", "time_s": 0.4,
-                               "shift_m": 0.0}  # fmt: skip
+                               "shift_m": 0.0, "landing_tilt_deg": None}  # fmt: skip
     assert in_hand_line(check) == "not_registered (120 points, fitness 0.80): the planned release"
     adjusted = InHandCheck(900, 0.95, 15.72, 0.0144, True, "", 2.0)
     assert in_hand_line(adjusted) == "would land 15.7° / 14 mm off: release re-planned (900 points, fitness 0.95)"
