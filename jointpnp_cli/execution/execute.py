@@ -26,7 +26,6 @@ import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -40,9 +39,6 @@ from jointpnp_cli.robot.kinematics import arm_kinematics
 from jointpnp_cli.scene.bullet import pybullet
 from jointpnp_cli.sim.hand import HandController, link_index
 from jointpnp_cli.sim.world import World
-
-if TYPE_CHECKING:
-    pass
 
 PHASES = (
     "to_pregrasp",
