@@ -25,6 +25,7 @@ from jointpnp_cli.perception.sense import Observation
 from jointpnp_cli.planning.grasp_scorer import GraspScorer
 from jointpnp_cli.planning.methods.base import MethodResult, PlanContext, verdict
 from jointpnp_cli.planning.methods.registry import get_method
+from jointpnp_cli.planning.methods.sequential import place_for_grasp
 from jointpnp_cli.planning.plan_scene import build_plan_scene
 from jointpnp_cli.planning.problem import grasp_vector
 from jointpnp_cli.planning.request import PlanRequest
@@ -62,6 +63,23 @@ def plan_observed(
         raise ValueError(f"the request picks {request.pick!r} but the observation's pick object is {obs.pick!r}")
     times = dict(times or {})
     run = get_method(method)
+    ctx = plan_context(request, obs, cfg, seed, times, around)
+    result = run(ctx)
+    times |= {"init": result.init_time_s, "solve": result.solve_time_s}
+    times["plan"] = sum(times[k] for k in ("sdf", "grasp_model", "init", "solve"))
+    name = request.scene_name
+    plan = to_plan(name, method, seed, ctx, result, times, obs.pick)
+    extra = result.alternatives[: max(cfg.pipeline.motion_retries - 1, 0)] if plan.feasible else ()
+    others = (to_plan(name, method, seed, ctx, _alternative(ctx, result, x), times, obs.pick) for x in extra)
+    return replace(plan, alternatives=tuple(p for p in others if p.feasible))
+
+
+def plan_context(
+    request: PlanRequest, obs: Observation, cfg: Config, seed: int, times: dict[str, float],
+    around: Surroundings | None = None,
+) -> PlanContext:  # fmt: skip
+    """What a method plans with, from the observation: the problem's scene (its time in ``times["sdf"]``), the
+    grasp scorer (``times["grasp_model"]``), kinematics, hand sampling and the seeded generator."""
     rng = np.random.default_rng(seed + cfg.planning.seed_offset)
     start = time.perf_counter()
     pscene = build_plan_scene(request, obs, cfg, rng, around)
@@ -75,15 +93,27 @@ def plan_observed(
     spec = robot_spec(cfg.robot)
     hand = robot_hand_geometry(spec, pl.palm_spacing, pl.shell_spacing, pl.finger_spacing, device, torch.float64)
     gen = torch.Generator().manual_seed(seed + pl.seed_offset)
-    ctx = PlanContext(pscene, scorer, arm_kinematics(spec, str(device)), hand, cfg, device, gen)
-    result = run(ctx)
+    return PlanContext(pscene, scorer, arm_kinematics(spec, str(device)), hand, cfg, device, gen)
+
+
+def replan_place(
+    request: PlanRequest, obs: Observation, plan: PickPlacePlan, palm_in_object: np.ndarray, cfg: Config, seed: int
+) -> PickPlacePlan:  # fmt: skip
+    """The placement planned again for ``plan``'s grasp as it is held now, ``palm_in_object`` (4, 4: the palm in
+    the object frame, as sensed in the hand): the placement problem alone (``sequential``'s second stage) with the
+    grasp fixed, on the scene sensed at the pick. The problem's object frame at pick is the one that puts the sensed
+    grasp at the plan's palm, FK(q_grasp)·palm_in_object⁻¹, so the coupling carries the object as it is held; the
+    returned plan keeps ``plan``'s grasp, ``object_pick`` and method, with the new ``q_place`` and ``object_place``
+    and ``palm_in_object`` as sensed (``times``: this re-planning's)."""
+    assert plan.q_grasp is not None and plan.palm_grasp is not None
+    times: dict[str, float] = {}
+    ctx = plan_context(request, obs, cfg, seed, times)
+    held = torch.as_tensor(np.asarray(plan.palm_grasp) @ invert_transform(palm_in_object), device=ctx.device)
+    ctx = replace(ctx, scene=replace(ctx.scene, object_pose=held.to(ctx.scene.object_pose)))
+    result = place_for_grasp(ctx, np.asarray(plan.q_grasp), float(plan.preshape or 0.0))
     times |= {"init": result.init_time_s, "solve": result.solve_time_s}
-    times["plan"] = sum(times[k] for k in ("sdf", "grasp_model", "init", "solve"))
-    name = request.scene_name
-    plan = to_plan(name, method, seed, ctx, result, times, obs.pick)
-    extra = result.alternatives[: max(cfg.pipeline.motion_retries - 1, 0)] if plan.feasible else ()
-    others = (to_plan(name, method, seed, ctx, _alternative(ctx, result, x), times, obs.pick) for x in extra)
-    return replace(plan, alternatives=tuple(p for p in others if p.feasible))
+    moved = to_plan(plan.scene, plan.method, seed, ctx, result, times, obs.pick)
+    return replace(moved, object_pick=plan.object_pick)
 
 
 def _alternative(ctx: PlanContext, result: MethodResult, x: np.ndarray) -> MethodResult:

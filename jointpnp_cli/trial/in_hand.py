@@ -13,7 +13,10 @@ released tilted falls over or is let go loudly. After the transfer, :func:`in_ha
    is its pose now (a box turned by a half turn fits its cloud as well); that gives the palm's pose in it;
 3. computes where the planned release would put it (the plan's palm at place with the sensed grasp) and, when that
    is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place``, plans a release
-   that puts it there (:func:`~jointpnp_cli.motion.pick_place.plan_release`).
+   that puts it there (:func:`~jointpnp_cli.motion.pick_place.plan_release`); where none of that release's
+   landings can be reached or released (``pipeline.in_hand_replace``; not on a stack), the placement is planned
+   again for the grasp as sensed (:func:`~jointpnp_cli.planning.plan.replan_place`: the placement problem alone,
+   on the scene sensed at the pick) and the release planned to it.
 
 Anything short of a registered pose and a full re-planned release keeps the motion's own release. After a re-planned
 release's ``adjust`` move the check runs again at the new pre-place (up to ``pipeline.in_hand_checks`` in all): the
@@ -34,9 +37,10 @@ from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.execution.execute import Adjust
 from jointpnp_cli.geometry import Pose, invert_transform
 from jointpnp_cli.mapping.tracking import register
-from jointpnp_cli.motion.pick_place import plan_release
+from jointpnp_cli.motion.pick_place import MotionFailure, plan_release
 from jointpnp_cli.motion.trajectory import ReleaseMotion
 from jointpnp_cli.perception.sense import Observation, sense_held
+from jointpnp_cli.planning.plan import replan_place
 from jointpnp_cli.planning.request import PlanRequest
 from jointpnp_cli.planning.result import PickPlacePlan
 from jointpnp_cli.sim.world import World
@@ -51,7 +55,9 @@ class InHandCheck:
     ``not_registered`` or the motion failure's reason); ``time_s``: sensing, registration and re-planning;
     ``shift_m``: how much nearer the robot's base than planned the re-planned release lands it (a placement at the
     reach's edge, see :func:`plan_release`); ``landing_tilt_deg``: by how much of ``landing_deg`` the object's up
-    axis at the place would tilt."""
+    axis at the place would tilt; ``replaced_place``: where the plan's placement had no release for the grasp as
+    sensed, the object pose (4 × 4, row-major) of the placement planned again for it
+    (:func:`~jointpnp_cli.planning.plan.replan_place`) that this release lands it at."""
 
     n_points: int
     fitness: float
@@ -62,6 +68,7 @@ class InHandCheck:
     time_s: float
     shift_m: float = 0.0
     landing_tilt_deg: float = math.nan
+    replaced_place: tuple[float, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         return {k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in asdict(self).items()}
@@ -99,19 +106,36 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
     object is sensed again (it may have turned further on the way) against the grasp that release was planned for."""
     pipe = cfg.pipeline
     assert plan.object_pick is not None and plan.palm_in_object is not None and plan.object_place is not None
-    up = np.asarray(plan.object_place)[2, :3]  # world z in the object frame at the place
     expected = [np.asarray(plan.palm_in_object)]  # the grasp the release about to run was planned for
+    current = [plan]  # the plan it lands the object for (a placement planned again for the grasp as sensed)
     n_checks = len(log)
+
+    def release_for(palm_in_object: np.ndarray, q_now: np.ndarray) -> tuple[ReleaseMotion | MotionFailure, bool]:
+        """The release for the grasp as sensed (to the current plan's placement, else to one planned again for
+        it); True where the placement was planned again."""
+        release = plan_release(current[-1], request, obs, q_now, palm_in_object, cfg, seed, stack)
+        if isinstance(release, ReleaseMotion) or not pipe.in_hand_replace or request.task.cost == "stack":
+            return release, False
+        moved = replan_place(request, obs, plan, palm_in_object, cfg, seed)
+        if not moved.feasible:
+            return release, False
+        again = plan_release(moved, request, obs, q_now, palm_in_object, cfg, seed, stack)
+        if isinstance(again, ReleaseMotion):
+            current.append(moved)
+            return again, True
+        return release, False
 
     def adjust(q_now: np.ndarray, palm_close: Pose, palm_now: Pose) -> ReleaseMotion | None:
         if len(log) - n_checks >= pipe.in_hand_checks:
             return None
         start = time.perf_counter()
 
-        def done(fitness: float, n: int, error: tuple[float, float, float], reason: str, shift: float = 0.0) -> None:
+        def done(fitness: float, n: int, error: tuple[float, float, float], reason: str, shift: float = 0.0,
+                 replaced: bool = False) -> None:  # fmt: skip
             turn, off, tilt = error
+            placed = tuple(np.asarray(current[-1].object_place).ravel().tolist()) if replaced else ()
             log.append(InHandCheck(n, fitness, turn, off, not reason, reason, time.perf_counter() - start, shift,
-                                   tilt))  # fmt: skip
+                                   tilt, placed))  # fmt: skip
 
         fresh = sense_held(world, cfg, np.random.default_rng(seed + len(log) - n_checks), obs.pick)
         guess = palm_now.matrix() @ invert_transform(palm_close.matrix())
@@ -121,15 +145,16 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
             return None
         object_now = nearest_equivalent(moved @ np.asarray(plan.object_pick), guess @ np.asarray(plan.object_pick))
         palm_in_object = invert_transform(object_now) @ palm_now.matrix()
+        up = np.asarray(current[-1].object_place)[2, :3]  # world z in the object frame at the place
         error = (*landing_error(expected[-1], palm_in_object), landing_tilt(expected[-1], palm_in_object, up))
         if error[0] <= pipe.in_hand_tol_deg and error[1] <= pipe.in_hand_tol_m:
             done(reg.fitness, len(fresh), error, "within_tolerance")
             return None
-        release = plan_release(plan, request, obs, q_now, palm_in_object, cfg, seed, stack)
+        release, replaced = release_for(palm_in_object, q_now)
         if not isinstance(release, ReleaseMotion):
             done(reg.fitness, len(fresh), error, release.reason)
             return None
-        done(reg.fitness, len(fresh), error, "", release.shift)
+        done(reg.fitness, len(fresh), error, "", release.shift, replaced)
         expected.append(palm_in_object)
         return release
 

@@ -100,7 +100,8 @@ def in_hand_line(check: InHandCheck) -> str:
         return f"{check.reason} ({seen}): the planned release"
     miss = f"would land {check.landing_deg:.1f}° / {check.landing_m * 1e3:.0f} mm off"
     moved = f", landing {check.shift_m * 1e3:.0f} mm nearer the base" if check.shift_m > 0 else ""
-    done = f"release re-planned{moved}" if check.adjusted else f"{check.reason}, the planned release"
+    again = " to a placement planned again for the grasp as sensed" if check.replaced_place else ""
+    done = f"release re-planned{again}{moved}" if check.adjusted else f"{check.reason}, the planned release"
     return f"{miss}: {done} ({seen})"
 
 

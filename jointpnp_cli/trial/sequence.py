@@ -161,7 +161,9 @@ class _Moved:
         assert step.plan is not None and step.execution is not None
         plan = step.plan
         assert plan.object_place is not None and plan.object_pick is not None
-        planned = plan.object_place @ np.linalg.inv(plan.object_pick)
+        again = [c.replaced_place for c in step.in_hand if c.replaced_place]  # placements planned again in the hand
+        place = np.reshape(again[-1], (4, 4)) if again else plan.object_place
+        planned = place @ np.linalg.inv(plan.object_pick)
         return _Moved(name, planned, model.pose(name), step.execution.start_poses[name].matrix())
 
 

@@ -56,12 +56,14 @@ def test_an_in_hand_check_writes_json_without_nans_and_reads_in_words() -> None:
     check = InHandCheck(120, 0.8, math.nan, math.nan, False, "not_registered", 0.4)
     assert check.to_json() == {"n_points": 120, "fitness": 0.8, "landing_deg": None, "landing_m": None,
                                "adjusted": False, "reason": "not_registered", "time_s": 0.4,
-                               "shift_m": 0.0, "landing_tilt_deg": None}  # fmt: skip
+                               "shift_m": 0.0, "landing_tilt_deg": None, "replaced_place": ()}  # fmt: skip
     assert in_hand_line(check) == "not_registered (120 points, fitness 0.80): the planned release"
     adjusted = InHandCheck(900, 0.95, 15.72, 0.0144, True, "", 2.0)
     assert in_hand_line(adjusted) == "would land 15.7° / 14 mm off: release re-planned (900 points, fitness 0.95)"
     moved = InHandCheck(900, 0.95, 15.72, 0.0144, True, "", 2.0, 0.01)
     assert "release re-planned, landing 10 mm nearer the base" in in_hand_line(moved)
+    again = InHandCheck(900, 0.95, 22.0, 0.02, True, "", 5.0, 0.0, 21.0, tuple(np.eye(4).ravel()))
+    assert "release re-planned to a placement planned again for the grasp as sensed" in in_hand_line(again)
     kept = InHandCheck(900, 0.95, 48.4, 0.028, False, "no_ik_preplace", 2.0)
     assert in_hand_line(kept).startswith("would land 48.4° / 28 mm off: no_ik_preplace, the planned release")
 

@@ -81,6 +81,7 @@ class PipelineConfig:
     in_hand_check: bool = True
     in_hand_tol_deg: float = 3.0
     in_hand_tol_m: float = 0.005
+    in_hand_replace: bool = True  # a release that cannot land the object as planned: plan the placement again
     in_hand_checks: int = 2  # at most: the first after the transfer, each next at the pre-place a re-plan moved to
     pictures: str = "all"  # all | final | none: a trial's PNGs (scene, grasp, place, final; each ≈ 0.6 s to render)
     video: str = "none"  # none | failures | all: a trial writes execution.mp4 (failures: only when not placed)

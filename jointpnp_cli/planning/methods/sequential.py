@@ -44,19 +44,27 @@ def sequential(ctx: PlanContext) -> MethodResult:
         reason = f"grasp stage found no feasible grasp ({first.status.value})"
         return failed(SolveStatus.INFEASIBLE, reason, t_init, first.wall_time_s, **_counts(len(x0), first, stages))
     q_grasp, preshape = first.x[: ctx.kin.n], float(first.x[ctx.kin.n]) if ctx.kin.spec.hand.n_preshape else 0.0
-    start = time.perf_counter()
-    chosen = _grasps_from(ctx, q_grasp, preshape)
-    places = place_inits(ctx, chosen, 2 * pl.place_candidates, per_grasp=pl.n_inits)[0]
-    t_init += time.perf_counter() - start
-    if not len(places):
+    out = place_for_grasp(ctx, q_grasp, preshape)
+    if out.status is SolveStatus.NO_INIT:
         reason = "no feasible place init for the grasp chosen first"
-        return failed(SolveStatus.NO_INIT, reason, t_init, first.wall_time_s, **_counts(len(x0), first, stages))
+        return failed(SolveStatus.NO_INIT, reason, t_init + out.init_time_s, first.wall_time_s,
+                      **_counts(len(x0), first, stages))  # fmt: skip
+    return MethodResult(out.x, out.status, out.reason, out.report, t_init + out.init_time_s,
+                        first.wall_time_s + out.solve_time_s, len(x0) + out.n_inits,
+                        first.outer_iterations + out.iterations, stages | out.stages, out.alternatives)  # fmt: skip
+
+
+def place_for_grasp(ctx: PlanContext, q_grasp: np.ndarray, preshape: float) -> MethodResult:
+    """The placement problem alone for the grasp ``(q_grasp (dof,), preshape)`` (held fixed): ``n_inits``
+    placements from the place prior for that grasp, solved; the result's ``stages`` is ``{"place": status}``."""
+    start, pl = time.perf_counter(), ctx.cfg.planning
+    places = place_inits(ctx, _grasps_from(ctx, q_grasp, preshape), 2 * pl.place_candidates, per_grasp=pl.n_inits)[0]
+    t_init = time.perf_counter() - start
+    if not len(places):
+        return failed(SolveStatus.NO_INIT, "no feasible place init for the grasp", t_init)
     pprob = ctx.problem(Stage.PLACE, fixed_grasp=(q_grasp, preshape))
     ranked = solve_ranked(pprob, places.q.cpu().numpy(), pl.solver, str(ctx.device))
-    second, out = ranked[0], finish(ctx, ranked, pprob, t_init, len(x0) + len(places))
-    return MethodResult(out.x, out.status, out.reason, out.report, t_init, first.wall_time_s + second.wall_time_s,
-                        out.n_inits, first.outer_iterations + second.outer_iterations,
-                        stages | {"place": second.status.value}, out.alternatives)  # fmt: skip
+    return finish(ctx, ranked, pprob, t_init, len(places))
 
 
 def _counts(n: int, res: SolveResult, stages: dict[str, str]) -> dict[str, object]:
