@@ -184,7 +184,6 @@ RANGES: dict[str, Range] = {
     "outcome.knocked_shift": _pos(M), "outcome.height_tol": _pos(M),
     "pipeline.motion_retries": COUNT, "pipeline.video_fps": _pos("frames/s"), "pipeline.video_width": COUNT,
     "pipeline.video_height": COUNT, "pipeline.in_hand_tol_deg": _nonneg(DEG), "pipeline.in_hand_tol_m": _nonneg(M),
-    "pipeline.in_hand_tilt_tol_deg": _nonneg(DEG),
     "pipeline.in_hand_checks": COUNT,
     "robot.hand.control.preshape_force": _pos(), "robot.hand.control.close_force": _pos(),
     "robot.hand.control.close_velocity": _pos(), "robot.hand.control.open_force": _pos(),

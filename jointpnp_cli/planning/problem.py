@@ -55,7 +55,6 @@ from jointpnp_cli.robot.hand_geometry import (
 from jointpnp_cli.robot.kinematics import ArmKinematics
 
 Terms = dict[str, Tensor]
-CHORD_EPS = 1e-12  # keeps the upright chord's gradient finite at exactly upright
 
 
 class Stage(StrEnum):
@@ -345,10 +344,7 @@ class PickPlaceProblem:
             flat = 1.0 - obj[:, 2, :3].pow(4).sum(-1) - 0.5 * math.sin(2 * math.radians(self.cfg.upright_tol_deg)) ** 2
             return {"place_region": self._centre_region(obj), "place_height": self._height(obj, resting_height(obj,
                     self.scene.object_dims)), "place_flat": flat[:, None]}  # fmt: skip
-        # the chord between the object's z and world z, 2 sin(θ/2) ≈ θ rad: ``solver.tol`` then allows 0.06° more
-        # than upright_tol (as 1 − cos θ, a tenth of the size, it allowed 1.3° more and plans used it to reach)
-        chord = torch.sqrt(2.0 * (1.0 - obj[:, 2, 2]) + CHORD_EPS)
-        tilt = chord - 2.0 * math.sin(math.radians(self.cfg.upright_tol_deg) / 2.0)
+        tilt = 1.0 - obj[:, 2, 2] - (1.0 - math.cos(math.radians(self.cfg.upright_tol_deg)))
         rest = obj.new_full((len(obj),), self.scene.rest_height)
         return {"place_region": self._region(obj), "place_height": self._height(obj, rest),
                 "place_upright": tilt[:, None]}  # fmt: skip

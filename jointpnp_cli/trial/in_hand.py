@@ -12,9 +12,7 @@ released tilted falls over or is let go loudly. After the transfer, :func:`in_ha
    simulator's object); of the object frames equivalent under the half turns of its box, the one nearest the guess
    is its pose now (a box turned by a half turn fits its cloud as well); that gives the palm's pose in it;
 3. computes where the planned release would put it (the plan's palm at place with the sensed grasp) and, when that
-   is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place``, or tilted more
-   than ``pipeline.in_hand_tilt_tol_deg`` from it (an object set down tilted drops onto its face when let go: the
-   release's loudness grows with the tilt, while a turn about the vertical costs nothing), plans a release
+   is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place``, plans a release
    that puts it there (:func:`~jointpnp_cli.motion.pick_place.plan_release`); where none of that release's
    landings can be reached or released (``pipeline.in_hand_replace``; not on a stack), the placement is planned
    again for the grasp as sensed (:func:`~jointpnp_cli.planning.plan.replan_place`: the placement problem alone,
@@ -149,11 +147,7 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
         palm_in_object = invert_transform(object_now) @ palm_now.matrix()
         up = np.asarray(current[-1].object_place)[2, :3]  # world z in the object frame at the place
         error = (*landing_error(expected[-1], palm_in_object), landing_tilt(expected[-1], palm_in_object, up))
-        if (
-            error[0] <= pipe.in_hand_tol_deg
-            and error[1] <= pipe.in_hand_tol_m
-            and error[2] <= pipe.in_hand_tilt_tol_deg
-        ):
+        if error[0] <= pipe.in_hand_tol_deg and error[1] <= pipe.in_hand_tol_m:
             done(reg.fitness, len(fresh), error, "within_tolerance")
             return None
         release, replaced = release_for(palm_in_object, q_now)

@@ -81,9 +81,6 @@ class PipelineConfig:
     in_hand_check: bool = True
     in_hand_tol_deg: float = 3.0
     in_hand_tol_m: float = 0.005
-    in_hand_tilt_tol_deg: float = 1.0  # … or would tilt it more than this (an object set down tilted drops onto its
-    # face when let go: in both paper-suite runs at 138cd3a, 1 of 19 releases at touchdown tilts below 1° moved the
-    # object faster than 0.05 m/s, 34 of 64 at 3–5°)
     in_hand_replace: bool = True  # a release that cannot land the object as planned: plan the placement again
     in_hand_checks: int = 2  # at most: the first after the transfer, each next at the pre-place a re-plan moved to
     pictures: str = "all"  # all | final | none: a trial's PNGs (scene, grasp, place, final; each ≈ 0.6 s to render)

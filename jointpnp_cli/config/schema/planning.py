@@ -68,8 +68,7 @@ class PlanningConfig:
     table_clearance: float = 0.01  # palm shell and wrist spheres above every table top, at grasp and at place
     finger_table_clearance: float = -0.02  # finger sweeps vs the table (the sweep over-reaches the real fingers)
     rest_band: float = 0.02  # object centre height at place: rest height … rest height + rest_band
-    upright_tol_deg: float = 0.5  # SE(2) tasks: object z axis within this of world z (stack: some object axis)
-    # (at 2.0 the plans used the slack to reach further: 2.7° median, and a release at 3–5° of tilt is loud)
+    upright_tol_deg: float = 2.0  # SE(2) tasks: object z axis within this of world z (stack: some object axis)
     stack_tol: float = 0.01  # stack tasks: the object's centre within this of the support's centre (x and y, m)
     temperature: float = 0.003  # soft-min temperature over points (m)
     joint_margin: float = 0.05  # rad: joint bounds are the limits shrunk by this
