@@ -1,7 +1,8 @@
 """A stand-in trial function for testing the benchmark runner's own bookkeeping — and only that.
 
 It plans and simulates nothing: it returns a made-up :class:`TrialRecord` whose successes are a pure function
-of the seed (so tests can check pairing and determinism), after writing its pid to ``pid.txt`` and behaving as
+of the seed (so tests can check pairing and determinism), after writing its pid to ``pid.txt`` and the top-level
+modules it started with (those its process had imported before it was called) to ``modules.txt``, and behaving as
 the scene's ``extra["fake"]`` asks:
 
 * ``ok`` (default): return at once (``extra["sleep"]`` or ``$PNP_FAKE_SLEEP`` seconds later, if given);
@@ -20,6 +21,7 @@ from __future__ import annotations
 
 import os
 import signal
+import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -58,6 +60,7 @@ def run_trial(
     if out_dir is not None:
         Path(out_dir).mkdir(parents=True, exist_ok=True)
         (Path(out_dir) / "pid.txt").write_text(str(os.getpid()))
+        (Path(out_dir) / "modules.txt").write_text("\n".join(sorted(m for m in sys.modules if "." not in m)))
     _behave(mode, extra)
     grasp, place = fake_successes(seed, method)
     if out_dir is not None:

@@ -41,6 +41,8 @@ if TYPE_CHECKING:
 DEFAULT_TRIAL_FN = "jointpnp_cli.trial.run:run_trial"
 THREAD_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 PRELOAD = ("jointpnp_cli.bench.worker", "jointpnp_cli.config", "jointpnp_cli.scene.spec")  # what unpickles a task
+# imported lazily by the library, but by every trial (the in-hand check's ICP): 1.9 s each when a child imports it
+HEAVY = ("open3d",)
 WORKER_PID_ENV = "PNP_BENCH_WORKER_PID"
 
 
@@ -205,7 +207,7 @@ class _ForkedChild:
 
     def __init__(self, task: TrialTask, result_path: str):
         ctx = mp.get_context("forkserver")
-        ctx.set_forkserver_preload([*PRELOAD, task.trial_fn.partition(":")[0]])
+        ctx.set_forkserver_preload([*PRELOAD, *HEAVY, task.trial_fn.partition(":")[0]])
         self.proc = ctx.Process(target=child_main, args=(task, result_path, os.getpid()), name=task.label)
         self.proc.start()
 

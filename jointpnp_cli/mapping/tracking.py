@@ -22,6 +22,7 @@ import dataclasses
 import math
 import time
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -104,7 +105,12 @@ def starts(src: np.ndarray, dst: np.ndarray) -> list[np.ndarray]:
 def _best_icp(src: np.ndarray, dst: np.ndarray) -> tuple[np.ndarray, float, float]:
     """The best of the ICP runs from every start (:func:`starts`): the highest fitness, the guess's own run kept
     unless another beats it by more than ``FITNESS_MARGIN`` (a symmetric object fits equally well turned)."""
-    runs = [_icp(src, dst, T0) for T0 in starts(src, dst)]
+    target = _target(dst)
+    first, *others = starts(src, dst)
+    runs = [_icp(src, target, first)]
+    if runs[0][1] >= 1.0 - FITNESS_MARGIN:  # no other start can beat it by the margin (fitness ≤ 1): same answer
+        return runs[0]
+    runs += [_icp(src, target, T0) for T0 in others]
     best = max(range(len(runs)), key=lambda k: (runs[k][1], -runs[k][2]))
     return runs[0] if runs[0][1] >= runs[best][1] - FITNESS_MARGIN else runs[best]
 
@@ -113,15 +119,23 @@ def _box_centre(points: np.ndarray) -> np.ndarray:
     return np.asarray(0.5 * (points.min(0) + points.max(0)))
 
 
-def _icp(src: np.ndarray, dst: np.ndarray, T0: np.ndarray) -> tuple[np.ndarray, float, float]:
-    """Point-to-plane ICP of ``src`` onto ``dst`` (both (N, 3), world) from ``T0``: the transform, fitness and
-    inlier RMSE (within ``SCORE_DISTANCE``)."""
+def _target(dst: np.ndarray) -> Any:
+    """``dst`` (N, 3) as an open3d cloud with its normals (point-to-plane ICP needs them), built once per fresh
+    cloud."""
     import open3d as o3d  # ~1 s to import: only paid by sequences
+
+    target = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(dst))
+    target.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=NORMAL_RADIUS, max_nn=30))
+    return target
+
+
+def _icp(src: np.ndarray, target: Any, T0: np.ndarray) -> tuple[np.ndarray, float, float]:
+    """Point-to-plane ICP of ``src`` ((N, 3), world) onto ``target`` (:func:`_target`) from ``T0``: the transform,
+    fitness and inlier RMSE (within ``SCORE_DISTANCE``)."""
+    import open3d as o3d
 
     reg = o3d.pipelines.registration
     source = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(src))
-    target = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(dst))
-    target.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=NORMAL_RADIUS, max_nn=30))
     T = T0
     for distance in ICP_DISTANCES:
         result = reg.registration_icp(source, target, distance, T, reg.TransformationEstimationPointToPlane(),

@@ -139,6 +139,15 @@ def test_spawned_child_for_daemonic_workers(cfg: Config, tmp_path: Path) -> None
     assert (record.status, record.failure_reason) == ("error", "exited_3_without_result")
 
 
+def test_a_forked_trial_starts_with_the_heavy_modules_imported(cfg: Config, tmp_path: Path) -> None:
+    """open3d (1.9 s to import, needed by every real trial's in-hand check) comes from the forkserver, not the
+    trial: the fake trial imports nothing heavy itself."""
+    (ok,) = fake_scenes("ok")
+    record = run_task(TrialTask("s", ok, "joint", 0, 7, cfg, str(tmp_path / "a"), FAKE), mode="fork")
+    assert record.status == "ok"
+    assert "open3d" in (tmp_path / "a" / "modules.txt").read_text().split()
+
+
 def test_numpy_values_are_plain_and_a_foreign_record_is_an_error(cfg: Config, tmp_path: Path) -> None:
     numpy_scene, foreign = fake_scenes("numpy", "other_scene")
     record = run_task(TrialTask("s", numpy_scene, "joint", 0, 7, cfg, str(tmp_path / "a"), FAKE), mode="fork")

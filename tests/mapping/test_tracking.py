@@ -91,3 +91,29 @@ def test_registration_error_of_a_round_object_turned_about_its_axis() -> None:
     assert err_m == pytest.approx(0.0) and err_deg == pytest.approx(90.0) and adds < 0.002
     err_m, err_deg, adds = registration_error(local, motion((0.01, 0.0), 0.0, 0.0), ref)
     assert err_m == pytest.approx(0.01) and err_deg == pytest.approx(0.0, abs=1e-6) and adds < 0.01
+
+
+def test_a_guess_that_already_fits_is_not_searched_further(rng: np.random.Generator,
+                                                           monkeypatch: pytest.MonkeyPatch) -> None:  # fmt: skip
+    """The guess's own ICP run fits ≥ 1 − FITNESS_MARGIN, so no other start could be taken: only that run is made
+    (an in-hand check of a grasp that held), and the answer is the one the search of every start gives."""
+    from jointpnp_cli.mapping import tracking
+
+    local = box_surface((0.09, 0.05, 0.15), 0.004, rng)
+    before = motion((0.5, -0.4), 0.075, 0.2)
+    model = PointCloud(local[local[:, 0] > -0.0449] @ before[:3, :3].T + before[:3, 3], "box")  # seen before
+    after = motion((0.52, -0.38), 0.075, 0.25)
+    guess = after @ np.linalg.inv(before)
+    at_truth = local @ after[:3, :3].T + after[:3, 3]
+    fresh = PointCloud(at_truth + rng.normal(0, 0.0005, at_truth.shape), "box")  # seen all round now
+    calls: list[int] = []
+    icp = tracking._icp
+    monkeypatch.setattr(tracking, "_icp", lambda *a: calls.append(1) or icp(*a))
+    est, reg = register(model, guess, fresh)
+    assert reg.registered and reg.fitness >= 1.0 - tracking.FITNESS_MARGIN and len(calls) == 1
+    src = model.points @ guess[:3, :3].T + guess[:3, 3]
+    target = tracking._target(fresh.points)
+    runs = [icp(src, target, T0) for T0 in tracking.starts(src, fresh.points)]
+    assert len(runs) == len(tracking.START_YAWS) + 1
+    assert runs[0][1] >= max(r[1] for r in runs) - tracking.FITNESS_MARGIN  # the full search keeps it too
+    np.testing.assert_allclose(est, runs[0][0] @ guess, atol=1e-9)

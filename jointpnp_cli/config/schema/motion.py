@@ -38,8 +38,11 @@ class MotionConfig:
 class ExecutionConfig:
     """Joint position control along the planned paths at the physics rate; the hand by :mod:`sim.hand`."""
 
-    joint_speed: float = 0.4  # rad/s peak of the fastest joint (the paper: MoveIt velocity scaling 0.2, ≈ 0.3 rad/s);
-    # at 0.8 a fingertip top grasp of a tall 0.5 kg box swung 19° in the hand during the transfer and fell over
+    joint_speed: float = 0.6  # rad/s peak of the fastest joint (the paper: MoveIt velocity scaling 0.2, ≈ 0.3 rad/s);
+    # at 0.8 a fingertip top grasp of a tall 0.5 kg box swung 19° in the hand during the transfer and fell over; 0.6
+    # against 0.4 on 30 unreachable_target scenes: placed 27/26/19 against 27/24/19 (joint, sequential, sampling),
+    # 4.5 s less simulated per trial (docs/benchmark/speed/joint_speed_0.6); the grasp labels' transport turns at up
+    # to 0.75 rad/s (grasp.data.transport_yaw)
     free_joint_speed: float = 0.8  # rad/s: joint_speed for the free segments with the hand empty (to_pregrasp,
     # to_home): nothing swings in it, and the arm tracks within 3 mrad; half of a quickstart's to_pregrasp time
     straight_speed: float = 0.05  # m/s along straight segments (approach, lift, descent, retract)
