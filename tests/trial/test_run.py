@@ -28,11 +28,9 @@ pytestmark = pytest.mark.sim
 
 
 CASES = [(QUICKSTART, "joint"), *((PUDDING, m) for m in METHOD_NAMES if m != "joint")]
-# Released but not kept: the quickstart's tall sugar box (joint) falls over as the fingers open since the IK seeds
-# keep the arm's posture (placed at 103b84b, whose plan differs from this one by 1e-12 in F). Its grasp pivots: the
-# box turns 20° in the hand during the lift, and 10° back during the descent after the second in-hand check had
-# turned it upright (the check's registration is within 0.1° of the truth) — issue 14's loose grasp, reported there.
-FELL_OVER = {(QUICKSTART, "joint")}
+# The quickstart's tall sugar box (joint) fell over as the fingers opened from 138cd3a (the posture-keeping IK
+# seeds) to 5aa64a3, whose faster held transfer (0.6 rad/s) leaves it standing: its grasp pivots in the hand, and
+# the two in-hand checks re-plan its release (issue 14).
 
 
 @pytest.mark.slow
@@ -40,20 +38,19 @@ FELL_OVER = {(QUICKSTART, "joint")}
 def test_a_box_is_grasped_carried_and_released(scene: Path, method: str, tmp_path: Path) -> None:
     """The quickstart (`make run`: its tall thin sugar box, joint), and a pudding box in the same scene with the
     baselines: sensed, planned, moved, carried to the place (the grasp checked in the hand before the descent) and
-    released in physics; placed upright near the target, or (the cases of ``FELL_OVER``) fallen over after the
-    release, nothing else. (At 3a39fc4, before the in-hand check, the pudding box with sequential fell over too.)"""
+    released in physics; placed upright near the target. (At 3a39fc4, before the in-hand check, the pudding box with
+    sequential fell over.)"""
     video = ["--video", "pipeline.video_width=160", "pipeline.video_height=120"] if scene == QUICKSTART else []
     result = runner.invoke(app, ["plan", str(scene), "--method", method, "--out", str(tmp_path), *video, *SMALL])
-    placed = (scene, method) not in FELL_OVER
-    assert result.exit_code == (0 if placed else 1), result.output
+    assert result.exit_code == 0, result.output
     outcome = json.loads((tmp_path / "outcome.json").read_text())
     assert outcome["status"] == "ok"
-    assert outcome["grasp_success"] and outcome["place_success"] == placed
-    assert (outcome["failure_stage"], outcome["failure_reason"]) == (("", "") if placed else ("place", "fell_over"))
-    assert 0.5 < outcome["planned_likelihood"] <= 1.0 and (outcome["placement_likelihood"] > 0.5) == placed
+    assert outcome["grasp_success"] and outcome["place_success"]
+    assert (outcome["failure_stage"], outcome["failure_reason"]) == ("", "")
+    assert 0.5 < outcome["planned_likelihood"] <= 1.0 and outcome["placement_likelihood"] > 0.5
     assert set(COLUMNS) <= set(outcome)
     judged = outcome["outcome"]
-    assert judged["lifted_m"] >= 0.05 and (judged["tilt_deg"] < 20.0) == placed
+    assert judged["lifted_m"] >= 0.05 and judged["tilt_deg"] < 20.0
     checks = outcome["in_hand_checks"]  # the object was seen in the hand and its landing estimated
     assert 1 <= len(checks) <= 2 and all(c["adjusted"] for c in checks[:-1]), checks
     for check in checks:
