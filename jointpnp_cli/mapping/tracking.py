@@ -122,7 +122,7 @@ def _box_centre(points: np.ndarray) -> np.ndarray:
 def _target(dst: np.ndarray) -> Any:
     """``dst`` (N, 3) as an open3d cloud with its normals (point-to-plane ICP needs them), built once per fresh
     cloud."""
-    import open3d as o3d  # ~1 s to import: only paid by sequences
+    import open3d as o3d  # 1–2 s to import: the benchmark's forkserver imports it once (bench/worker.py HEAVY)
 
     target = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(dst))
     target.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=NORMAL_RADIUS, max_nn=30))
