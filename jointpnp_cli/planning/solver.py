@@ -10,8 +10,11 @@ gradients come from autograd. Outer loop (PHR / Powell–Hestenes–Rockafellar,
 * stop when the violation is ≤ ``tol`` and the objective or the step stopped moving (``ftol``, ``xtol``), when
   ``μ = μ_max`` and the violation stalls for ``stall_iters`` iterations, or after ``outer_iters``;
 * with ``prune_margin`` > 0, an init that has done an outer iteration stops (keeping its last outer iterate) as
-  soon as its f exceeds the f of some feasible init (violation ≤ ``tol`` at its last outer iterate) by more than
-  the margin: it is dominated, and its remaining evaluations would only lengthen the batch.
+  soon as some other init is feasible (violation ≤ ``tol`` at its last outer iterate) and either its f exceeds
+  that init's f by more than the margin, or, right after an outer iteration that left it infeasible without
+  shrinking its violation by 1 %, it is stuck (the penalty climbs; a late feasible point of such an init was never
+  the kept plan on the 30 ``unreachable_target`` scenes): it is dominated, and its remaining evaluations would
+  only lengthen the batch.
 
 Several initialisations: with ``batched`` each is solved by its own outer loop and its own L-BFGS-B (exactly the
 algorithm of a lone solve) in its own thread, and every merit evaluation they ask for is gathered into ONE torch
@@ -117,6 +120,7 @@ class _Run:
     inner: int = 0
     evals: int = 0
     stall: int = 0
+    stuck_at: int = -1  # evals when an outer iteration left it infeasible without shrinking its violation by 1 %
     done: bool = False
     error: str = ""
     time_s: float = 0.0
@@ -176,10 +180,12 @@ def _raised(out: Eval | BaseException) -> Eval:
 
 
 def _dominated(r: _Run, runs: Sequence[_Run], cfg: SolverConfig) -> bool:
-    """Run ``r`` (after an outer iteration) has f above a feasible run's f by more than ``prune_margin``."""
+    """Run ``r`` (after an outer iteration) is stuck or has f above a feasible run's f by more than
+    ``prune_margin``."""
     if cfg.prune_margin <= 0 or r.outer < 1:
         return False
-    return any(s is not r and s.violation <= cfg.tol and r.f > s.f + cfg.prune_margin for s in runs)
+    stuck = r.stuck_at == r.evals  # decided right after that outer iteration, not later in the next one
+    return any(s is not r and s.violation <= cfg.tol and (stuck or r.f > s.f + cfg.prune_margin) for s in runs)
 
 
 def solve_ranked(
@@ -260,8 +266,9 @@ def _update(r: _Run, e: Eval, dx: float, cfg: SolverConfig) -> None:
     r.lam = np.clip(r.lam + r.mu * e.g, 0.0, cfg.lambda_max)
     r.nu = np.clip(r.nu + r.mu * e.h, -cfg.lambda_max, cfg.lambda_max)
     small_step = dx <= cfg.xtol or abs(e.f - r.f) <= cfg.ftol * max(1.0, abs(e.f))
-    stalled = r.mu >= cfg.mu_max and violation > max(cfg.tol, 0.99 * r.violation)
-    r.stall = r.stall + 1 if stalled else 0
+    stuck = violation > max(cfg.tol, 0.99 * r.violation)
+    r.stuck_at = r.evals if stuck else -1
+    r.stall = r.stall + 1 if stuck and r.mu >= cfg.mu_max else 0
     r.done = (violation <= cfg.tol and small_step) or r.stall >= cfg.stall_iters
     if violation > max(cfg.tol, cfg.shrink * r.violation):
         r.mu = min(r.mu * cfg.rho, cfg.mu_max)

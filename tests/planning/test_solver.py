@@ -135,6 +135,23 @@ def test_prune_margin_stops_dominated_inits_and_keeps_the_best(batched: bool) ->
     assert [r.evaluations for r in again] == [r.evaluations for r in each]
 
 
+@pytest.mark.parametrize("batched", [False, True], ids=["loop", "batched"])
+def test_a_stuck_infeasible_init_stops_once_another_is_feasible(batched: bool) -> None:
+    """g = (x² − 1)² − 0.2·x ≤ 0 holds near x = 1, but g has a local minimum ≈ 0.2 near x = −0.95: the init from
+    −1.3 stays infeasible whatever the penalty. Pruned, it stops after the outer iteration that did not shrink its
+    violation (once the other init is feasible) instead of climbing to μ_max; the best result does not change."""
+    problem = FunctionProblem(*free(1), lambda x: {"f": 0.01 * x[:, 0] ** 2},
+                              lambda x: {"g": ((x[:, 0] ** 2 - 1) ** 2 - 0.2 * x[:, 0])[:, None]})  # fmt: skip
+    x0s = np.array([[1.2], [-1.3]])
+    plain = SolverConfig(batched=batched, mu0=10.0)
+    pruned = dataclasses.replace(plain, prune_margin=0.1)
+    base, each = solve_each(problem, x0s, plain), solve_each(problem, x0s, pruned)
+    assert base[0].feasible and each[0].feasible and np.array_equal(each[0].x, base[0].x)
+    assert not base[1].feasible and not each[1].feasible and each[1].max_violation > 0.15
+    assert each[1].outer_iterations == 2 < base[1].outer_iterations  # one that did not shrink the violation
+    assert each[1].evaluations < base[1].evaluations
+
+
 def _fake(f: float, viol: float, status: SolveStatus, index: int) -> SolveResult:
     return SolveResult(np.zeros(1), status, f, {}, {}, viol, 1, 1, 1, 0.0, init_index=index)
 

@@ -40,9 +40,10 @@ class PlanningConfig:
     # placement 0.25 m nearer the target); the outer loop stops once feasible and f moves < 0.1 (1e-2: 26 % more
     # torch passes on 12 unreachable_target scenes for the same plans, G within 0.005 in every scene; past 0.1
     # nothing changes; issue 16); inner solves stop at 50 steps (25: 3 of 8 scenes lost that nearer placement) or a
-    # relative merit change < 1e-6
-    # (1e-12 doubled the evaluations for the same optima, benchmarks/perf_plan.py); an init whose f is 0.1 above a
-    # feasible one's stops (its tail set the batch's length; the kept plan did not change on the traced scenes).
+    # relative merit change < 3e-4 (1e-6: 38 % more torch passes on 8 unreachable_target scenes for the same mean G;
+    # 1e-3: G 0.972 -> 0.898 in one of them; 1e-12 doubled them again); an init whose f is 0.03 above a feasible
+    # one's, or that is stuck infeasible, stops (its tail set the batch's length; 0.1 and no stuck rule: 9 % more
+    # passes on the 30 perf_plan scenes, no kept plan changed).
     solver: SolverConfig = field(
         default_factory=lambda: SolverConfig(
             mu0=1.0e3,
@@ -50,8 +51,8 @@ class PlanningConfig:
             xtol=1.0e-3,
             inner_iters=50,
             inner_gtol=1.0e-5,
-            inner_ftol=1.0e-6,
-            prune_margin=0.1,
+            inner_ftol=3.0e-4,
+            prune_margin=0.03,
         )
     )
     method: str = "joint"  # joint | sequential | sampling (`pnp plan --method` overrides)
