@@ -42,8 +42,9 @@ class PlanningConfig:
     # nothing changes; issue 16); inner solves stop at 50 steps (25: 3 of 8 scenes lost that nearer placement) or a
     # relative merit change < 3e-4 (1e-6: 38 % more torch passes on 8 unreachable_target scenes for the same mean G;
     # 1e-3: G 0.972 -> 0.898 in one of them; 1e-12 doubled them again); an init whose f is 0.03 above a feasible
-    # one's, or that is stuck infeasible, stops (its tail set the batch's length; 0.1 and no stuck rule: 9 % more
-    # passes on the 30 perf_plan scenes, no kept plan changed).
+    # one's stops (its tail set the batch's length; 0.1: 5 % more passes on those 8 scenes, the same plans), and so
+    # does one stuck infeasible once another is feasible (solver.py; without: 7 % more passes on the 30 perf_plan
+    # scenes, mean G 0.884 against 0.882: a smaller batch rounds differently, and the solves drift apart).
     solver: SolverConfig = field(
         default_factory=lambda: SolverConfig(
             mu0=1.0e3,
