@@ -1,8 +1,8 @@
 """Videos of what happened: frames of an execution from the fixed render camera (``sim.render``), written as MP4.
 
 :class:`VideoRecorder` is an execution step hook (:data:`~jointpnp_cli.execution.execute.StepHook`): it keeps
-a snapshot of the poses every ``1 / fps`` simulated seconds (10 per simulated second by default: a 25 s pick and
-place is a 25 s video at 10 fps), drawn as frames only when the video is written, and :meth:`VideoRecorder.write`
+a snapshot of the poses every ``1 / fps`` simulated seconds (5 per simulated second by default: a 25 s pick and
+place is a 25 s video at 5 fps), drawn as frames only when the video is written, and :meth:`VideoRecorder.write`
 encodes them with imageio's ffmpeg (the ``imageio-ffmpeg`` wheel ships the binary; nothing is downloaded).
 """
 
@@ -21,7 +21,7 @@ from jointpnp_cli.sim.camera import capture
 from jointpnp_cli.sim.world import World
 from jointpnp_cli.viz.scene import render_camera
 
-FPS = 10.0  # frames per simulated second
+FPS = 5.0  # frames per simulated second (pipeline.video_fps)
 MACRO_BLOCK = 16  # H.264 wants frame sides divisible by this; frames are padded to it
 
 
@@ -36,7 +36,7 @@ class Snapshot:
 
 class VideoRecorder:
     """Keeps a :class:`Snapshot` every ``1 / fps`` simulated seconds while an execution runs (pass :meth:`hook` to
-    ``execute``); :meth:`render` draws them afterwards (a frame costs ≈ 0.09 s, a snapshot almost nothing, so a
+    ``execute``); :meth:`render` draws them afterwards (a frame costs ≈ 0.04 s at 320 × 240, a snapshot almost nothing, so a
     video that is not kept is never drawn) and :meth:`write` encodes them. The world must still be open then."""
 
     def __init__(self, cfg: Config, fps: float = FPS, size: tuple[int, int] | None = None) -> None:

@@ -63,9 +63,9 @@ def test_a_box_is_grasped_carried_and_released(scene: Path, method: str, tmp_pat
     for name in (*PICTURES, "plan.json", "config.yaml"):
         assert (tmp_path / name).stat().st_size > 0, name
     assert "place success" in result.output
-    if video:  # the whole execution at 10 frames per simulated second, padded to 16-pixel blocks
+    if video:  # the whole execution at 5 frames per simulated second, padded to 16-pixel blocks
         frames, size = read_video(tmp_path / "execution.mp4")
-        assert size == (128, 160) and abs(frames - 10 * outcome["execution"]["sim_s"]) <= 12
+        assert size == (128, 160) and abs(frames - 5 * outcome["execution"]["sim_s"]) <= 6
 
 
 def test_no_motion_is_a_typed_failure_after_every_plan_was_tried(tmp_path: Path) -> None:

@@ -88,6 +88,9 @@ class PipelineConfig:
     in_hand_checks: int = 2  # at most: the first after the transfer, each next at the pre-place a re-plan moved to
     pictures: str = "all"  # all | final | none: a trial's PNGs (scene, grasp, place, final; each ≈ 0.6 s to render)
     video: str = "none"  # none | failures | all: a trial writes execution.mp4 (failures: only when not placed)
-    video_fps: float = 10.0  # frames per simulated second
-    video_width: int = 480  # px (the render camera of sim.render, at this size)
-    video_height: int = 360
+    # frames per simulated second, px (the render camera of sim.render, at this size): a frame costs 0.078 s at
+    # 480 × 360 and 0.038 s at 320 × 240, so a benchmark's failure videos at 10 fps and 480 × 360 were a quarter of
+    # its wall time (issue 16); 5 fps and 320 × 240 cost a quarter of that
+    video_fps: float = 5.0
+    video_width: int = 320
+    video_height: int = 240
