@@ -100,7 +100,7 @@ def plan(
         typer.Option("--out", help="Folder for plan.json, outcome.json, pictures (default: results/plan/...)"),
     ] = None,
     gui: Annotated[bool, typer.Option(help="Show PyBullet's window while executing (needs a display)")] = False,
-    video: Annotated[bool, typer.Option(help="Write execution.mp4 (pipeline.video_fps frames per simulated second, 5 by default)")] = False,
+    video: Annotated[bool, typer.Option(help="Write execution.mp4 (pipeline.video_fps frames per sim second)")] = False,
     overrides: Overrides = None,
 ) -> None:
     """Plan one pick and place and execute it in PyBullet: sense, SDF, grasp model, the method's optimisation,

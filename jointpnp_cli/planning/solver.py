@@ -24,7 +24,9 @@ curvature memory between the inits, needed as many passes as all lone solves tog
 often worse, local optima; see ``benchmarks/perf_solver.py``.) Rows of x must be independent in the problem.
 Pruning is decided at the start of a round, when every running init waits for it (so it does not depend on
 thread timing: same inputs, same result).
-:func:`solve` keeps the best feasible result (lowest f among violation ≤ tol), else the least infeasible.
+:func:`solve` keeps the best feasible result (lowest f among violation ≤ tol), else the least infeasible. A run
+whose outer iterates left feasibility again ends at its best feasible one: the inits pruned beside it were
+stopped on the strength of that feasibility (none of the 90 plans of ``benchmarks/perf_plan.py`` changed by it).
 """
 
 from __future__ import annotations
@@ -121,6 +123,7 @@ class _Run:
     evals: int = 0
     stall: int = 0
     stuck_at: int = -1  # evals when an outer iteration left it infeasible without shrinking its violation by 1 %
+    kept: tuple[np.ndarray, np.ndarray, np.ndarray, float, float] | None = None  # best feasible (x, λ, ν, f, viol.)
     done: bool = False
     error: str = ""
     time_s: float = 0.0
@@ -243,7 +246,14 @@ def _solve_guarded(problem: Problem, r: _Run, cfg: SolverConfig, evaluate: Evalu
     except Exception as exc:  # a failing problem is a named outcome, not a crash of the planner
         r.error = f"{type(exc).__name__}: {exc}"
     finally:
+        _keep_feasible(r, cfg)
         r.time_s = time.perf_counter() - start
+
+
+def _keep_feasible(r: _Run, cfg: SolverConfig) -> None:
+    """A run that ends infeasible after a feasible outer iterate ends at its best feasible one instead."""
+    if r.kept is not None and not r.violation <= cfg.tol:
+        r.x, r.lam, r.nu, r.f, r.violation = r.kept
 
 
 def _solve_run(problem: Problem, r: _Run, cfg: SolverConfig, evaluate: Evaluate) -> None:
@@ -273,6 +283,8 @@ def _update(r: _Run, e: Eval, dx: float, cfg: SolverConfig) -> None:
     if violation > max(cfg.tol, cfg.shrink * r.violation):
         r.mu = min(r.mu * cfg.rho, cfg.mu_max)
     r.f, r.violation = e.f, violation
+    if violation <= cfg.tol and (r.kept is None or e.f < r.kept[3]):
+        r.kept = (r.x.copy(), r.lam.copy(), r.nu.copy(), e.f, violation)
 
 
 def _violation(g: np.ndarray, h: np.ndarray) -> float:

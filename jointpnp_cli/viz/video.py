@@ -36,8 +36,9 @@ class Snapshot:
 
 class VideoRecorder:
     """Keeps a :class:`Snapshot` every ``1 / fps`` simulated seconds while an execution runs (pass :meth:`hook` to
-    ``execute``); :meth:`render` draws them afterwards (a frame costs ≈ 0.04 s at 320 × 240, a snapshot almost nothing, so a
-    video that is not kept is never drawn) and :meth:`write` encodes them. The world must still be open then."""
+    ``execute``); :meth:`render` draws them afterwards (a frame costs ≈ 0.04 s at 320 × 240, a snapshot almost
+    nothing, so a video that is not kept is never drawn) and :meth:`write` encodes them. The world must still be
+    open then."""
 
     def __init__(self, cfg: Config, fps: float = FPS, size: tuple[int, int] | None = None) -> None:
         camera = render_camera(cfg.sim.render)

@@ -14,11 +14,15 @@ from jointpnp_cli.config.compose import compose
 from jointpnp_cli.config.schema.planning import SolverConfig
 from jointpnp_cli.errors import InputError
 from jointpnp_cli.planning.lockstep import Lockstep
+from jointpnp_cli.planning.merit import Eval
 from jointpnp_cli.planning.solver import (
     FunctionProblem,
     Problem,
     SolveResult,
     SolveStatus,
+    _keep_feasible,
+    _Run,
+    _update,
     best_result,
     solve,
     solve_each,
@@ -150,6 +154,25 @@ def test_a_stuck_infeasible_init_stops_once_another_is_feasible(batched: bool) -
     assert not base[1].feasible and not each[1].feasible and each[1].max_violation > 0.15
     assert each[1].outer_iterations == 2 < base[1].outer_iterations  # one that did not shrink the violation
     assert each[1].evaluations < base[1].evaluations
+
+
+def test_a_run_that_leaves_feasibility_ends_at_its_best_feasible_iterate() -> None:
+    """Outer iterates are not monotone in feasibility; a run pruned away beside a feasible one relied on it."""
+    cfg, run = SolverConfig(), _Run(0, np.zeros(1))
+
+    def outer(x: float, f: float, g: float) -> None:
+        run.x = np.array([x])
+        _update(run, Eval(f, np.zeros(1), f, np.array([g]), np.zeros(0)), 0.1, cfg)
+
+    run.lam, run.nu = np.zeros(1), np.zeros(0)
+    outer(0.5, 2.0, -0.1)  # feasible
+    outer(0.7, 1.0, -0.2)  # feasible and better: the one kept
+    outer(0.9, 0.5, 0.3)  # infeasible
+    _keep_feasible(run, cfg)
+    assert run.x.tolist() == [0.7] and run.f == 1.0 and run.violation == 0.0
+    outer(1.1, 0.2, -0.1)  # a run that ends feasible keeps its end
+    _keep_feasible(run, cfg)
+    assert run.x.tolist() == [1.1]
 
 
 def _fake(f: float, viol: float, status: SolveStatus, index: int) -> SolveResult:

@@ -171,9 +171,11 @@ def test_a_failed_step_stops_the_sequence_with_its_reason(tmp_path: Path) -> Non
 @pytest.mark.slow
 def test_blocks_are_stacked_each_on_the_one_before(tmp_path: Path) -> None:
     """``pnp plan scenes/stack/stack_003.yaml`` with the benchmark's seed for it (repeat 0): the joint method stacks
-    the first block in physics, each placed block resting on the one before and upright, the first lost one grasped
-    and lost at its release (measured at 3a39fc4: one placed, the second tips over, 91°, as the fingers open —
-    issue 14's release failure; at c215fe5 two, the third 6 cm off the second), and the pictures are written."""
+    the first block in physics, each placed block resting on the one before and upright, the first lost one carried
+    to touchdown and lost at or after its release (measured at 3a39fc4: one placed, the second tips over, 91°, as
+    the fingers open — issue 14's release failure; at c215fe5 two, the third 6 cm off the second; since 213a17b
+    three, the fourth knocks the stack over as the fingers open, and the arm's move home through the fallen blocks
+    throws them: ``exploded`` at ``to_home``), and the pictures are written."""
     seed = trial_seed(0, "stack", "stack_003", 0)
     result = runner.invoke(app, ["plan", str(STACK.with_name("stack_003.yaml")), "--out", str(tmp_path), f"seed={seed}",
                                  "sim.render.width=320", "sim.render.height=240"])  # fmt: skip
@@ -181,7 +183,9 @@ def test_blocks_are_stacked_each_on_the_one_before(tmp_path: Path) -> None:
     assert result.exit_code == (0 if out["place_success"] else 1), result.output
     assert out["n_steps"] == 5 and out["steps_placed"] >= 1
     lost = [s for s in out["steps"] if not s["place_success"]]
-    assert not lost or (lost[0]["grasp_success"] and lost[0]["failure_stage"] == "place")  # released, then lost
+    if lost:  # released, then lost
+        phases = [p["name"] for p in lost[0]["execution"]["phases"]]
+        assert {"touchdown", "open"} <= set(phases) and lost[0]["failure_stage"] in ("place", "to_home", "settle")
     placed = [s for s in out["steps"] if s["place_success"]]
     assert all(s["outcome"]["tilt_deg"] < 20.0 for s in placed)  # within 20° of each planned orientation
     heights = [np.asarray(s["outcome"]["object_pose"])[2, 3] for s in placed]
