@@ -54,7 +54,7 @@ def spawn_object(client: Any, model: ObjectModel, position: Any, quat: Any, phys
 
 def apply_dynamics(client: Any, body: int, model: ObjectModel, physics: PhysicsConfig) -> None:
     """Contact settings of an object body (all links): lateral friction (the model's, else the config's),
-    spinning and rolling friction, contact stiffness (N/m) and damping."""
+    spinning and rolling friction, contact stiffness (N/m) and damping; with ``physics.sleeping`` it may sleep."""
     friction = physics.object_friction if model.friction is None else model.friction
     for link in range(-1, client.getNumJoints(body)):
         client.changeDynamics(
@@ -66,6 +66,8 @@ def apply_dynamics(client: Any, body: int, model: ObjectModel, physics: PhysicsC
             contactStiffness=physics.contact_stiffness,
             contactDamping=physics.contact_damping,
         )
+    if physics.sleeping:
+        client.changeDynamics(body, -1, activationState=pybullet.ACTIVATION_STATE_ENABLE_SLEEPING)
 
 
 def _collision_shape(client: Any, parts: tuple[Part, ...]) -> int:

@@ -283,13 +283,16 @@ def scripted_motion_raised(kin: ArmKinematics, cfg: Config, dz: float) -> PickPl
     ],
     ids=["place_table", "pick_table_clutter"],
 )
+@pytest.mark.parametrize("sleeping", [False, True], ids=["awake", "sleeping"])
 @pytest.mark.sim
 def test_sweeping_the_box_through_a_can_knocks_it_over(
     kin: ArmKinematics, cfg: Config, on: str, xy: tuple[float, float], via: tuple[float, float] | None,
-    grasp_ok: bool, stage: str,
+    grasp_ok: bool, stage: str, sleeping: bool,
 ) -> None:  # fmt: skip
     """A chips can in the transfer path is hit by the carried box; on the pick table (picking from clutter) that
-    fails the grasp, on the place table the placement."""
+    fails the grasp, on the place table the placement — also when resting objects may sleep (the can has rested
+    for seconds when it is hit: it is asleep then, and the contact wakes it)."""
+    cfg = replace(cfg, sim=replace(cfg.sim, physics=replace(cfg.sim.physics, sleeping=sleeping)))
     motion = scripted_motion(kin, cfg, palm_down(PLACE_XY, BOX_TOP + GAP + 0.004), via)
     with executed(motion, cfg, with_can(on, xy)) as r:
         out = r.outcome

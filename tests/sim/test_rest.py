@@ -117,3 +117,18 @@ def test_a_heavy_ball_sinks_by_its_weight_on_one_contact_and_is_accepted(cfg: Co
     sink = contact_sink(resolve_model("pybullet/soccerball.urdf"), cfg.sim.physics)
     assert sink == pytest.approx(3.27e-3, abs=0.01e-3)
     assert -rests[0].height == pytest.approx(sink, abs=0.5e-3)
+
+
+@pytest.mark.parametrize("sleeping", [False, True])
+def test_a_resting_object_sleeps_only_when_allowed(sleeping: bool) -> None:
+    """``sim.physics.sleeping``: after 3 s at rest the quickstart's box is asleep (not solved: exactly still);
+    by default it is solved every step (its resting contact leaves a jitter of ~1e-7 m/s)."""
+    world = World.build(_quickstart_with(), compose([f"sim.physics.sleeping={str(sleeping).lower()}"]))
+    try:
+        for _ in range(720):
+            world.client.stepSimulation()
+        lin, ang = world.client.getBaseVelocity(world.body_ids["pick"])
+        still = not any(lin) and not any(ang)
+        assert still == sleeping and max(map(abs, (*lin, *ang))) < 1e-4
+    finally:
+        world.close()

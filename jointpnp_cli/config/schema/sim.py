@@ -54,6 +54,9 @@ class PhysicsConfig:
     table_friction: float = 0.5
     settle_s: float = 1.0  # simulated seconds to let a new scene come to rest
     rest_speed: float = 0.01  # m/s: below this an object counts as at rest
+    # resting objects may sleep (Bullet's deactivation: not solved until something awake touches them). Off: it
+    # changes outcomes and has no benchmark yet; on 4 clutter_pack scenes it cut execution by 25 % (issue 16)
+    sleeping: bool = False
 
 
 @dataclass
