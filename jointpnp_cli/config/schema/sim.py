@@ -54,8 +54,10 @@ class PhysicsConfig:
     table_friction: float = 0.5
     settle_s: float = 1.0  # simulated seconds to let a new scene come to rest
     rest_speed: float = 0.01  # m/s: below this an object counts as at rest
-    # resting objects may sleep (Bullet's deactivation: not solved until something awake touches them). Off: it
-    # changes outcomes and has no benchmark yet; on 4 clutter_pack scenes it cut execution by 25 % (issue 16)
+    # resting objects may sleep (Bullet's deactivation: not solved until something awake touches them). Off until a
+    # full benchmark: it changes outcomes; it cut the summed execution time by 23 % on the first 32 clutter_pack
+    # scenes (placed 77 of 96 trials against 75) and by 17 % on the first 30 unreachable_target scenes (71 of 90
+    # both ways; docs/benchmark/speed/sleeping/; issue 16)
     sleeping: bool = False
 
 
