@@ -1,8 +1,8 @@
 """Videos of what happened: frames of an execution from the fixed render camera (``sim.render``), written as MP4.
 
 :class:`VideoRecorder` is an execution step hook (:data:`~jointpnp_cli.execution.execute.StepHook`): it keeps
-a snapshot of the poses every ``1 / fps`` simulated seconds (5 per simulated second by default: a 25 s pick and
-place is a 25 s video at 5 fps), drawn as frames only when the video is written, and :meth:`VideoRecorder.write`
+a snapshot of the poses every ``1 / fps`` simulated seconds (``pipeline.video_fps``, 5 by default: a 25 s pick
+and place is a 25 s video at 5 fps), drawn as frames only when the video is written, and :meth:`VideoRecorder.write`
 encodes them with imageio's ffmpeg (the ``imageio-ffmpeg`` wheel ships the binary; nothing is downloaded).
 """
 
@@ -21,7 +21,6 @@ from jointpnp_cli.sim.camera import capture
 from jointpnp_cli.sim.world import World
 from jointpnp_cli.viz.scene import render_camera
 
-FPS = 5.0  # frames per simulated second (pipeline.video_fps)
 MACRO_BLOCK = 16  # H.264 wants frame sides divisible by this; frames are padded to it
 
 
@@ -40,11 +39,11 @@ class VideoRecorder:
     nothing, so a video that is not kept is never drawn) and :meth:`write` encodes them. The world must still be
     open then."""
 
-    def __init__(self, cfg: Config, fps: float = FPS, size: tuple[int, int] | None = None) -> None:
+    def __init__(self, cfg: Config, fps: float | None = None, size: tuple[int, int] | None = None) -> None:
         camera = render_camera(cfg.sim.render)
         self.camera = camera if size is None else replace(camera, width=size[0], height=size[1])
         self.renderer = cfg.sim.camera.renderer
-        self.fps = float(fps)
+        self.fps = float(cfg.pipeline.video_fps if fps is None else fps)
         self.snapshots: list[Snapshot] = []
         self._world: World | None = None
         self._joints: list[int] = []
@@ -106,7 +105,7 @@ def _moving_joints(world: World) -> list[int]:
 def recorder_for(cfg: Config) -> VideoRecorder | None:
     """The recorder ``pipeline.video`` asks for (None: no video), at ``pipeline.video_*``."""
     pl = cfg.pipeline
-    return None if pl.video == "none" else VideoRecorder(cfg, pl.video_fps, (pl.video_width, pl.video_height))
+    return None if pl.video == "none" else VideoRecorder(cfg, size=(pl.video_width, pl.video_height))
 
 
 def keep_video(cfg: Config, placed: bool) -> bool:
