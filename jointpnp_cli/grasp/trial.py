@@ -88,8 +88,9 @@ class GraspBench:
 
 
 def bench_config(cfg: Config) -> Config:
-    """``cfg`` with the generation's solver iterations (``grasp.data.solver_iterations``)."""
-    physics = replace(cfg.sim.physics, solver_iterations=cfg.grasp.data.solver_iterations)
+    """``cfg`` with the generation's solver iterations (``grasp.data.solver_iterations``), the object awake (the
+    shipped labels were simulated so; alone on its table, sleeping saves nothing)."""
+    physics = replace(cfg.sim.physics, solver_iterations=cfg.grasp.data.solver_iterations, sleeping=False)
     return replace(cfg, sim=replace(cfg.sim, physics=physics))
 
 

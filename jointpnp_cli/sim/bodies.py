@@ -66,8 +66,9 @@ def apply_dynamics(client: Any, body: int, model: ObjectModel, physics: PhysicsC
             contactStiffness=physics.contact_stiffness,
             contactDamping=physics.contact_damping,
         )
-    if physics.sleeping:
-        client.changeDynamics(body, -1, activationState=pybullet.ACTIVATION_STATE_ENABLE_SLEEPING)
+    if physics.sleeping:  # Bullet's multibodies sleep after 2 s below 0.22 m/s (v² + ω² < 0.05) unless told
+        client.changeDynamics(body, -1, activationState=pybullet.ACTIVATION_STATE_ENABLE_SLEEPING,
+                              sleepThreshold=physics.rest_speed**2)  # fmt: skip
 
 
 def _collision_shape(client: Any, parts: tuple[Part, ...]) -> int:

@@ -132,3 +132,24 @@ def test_a_resting_object_sleeps_only_when_allowed(sleeping: bool) -> None:
         assert still == sleeping and max(map(abs, (*lin, *ang))) < 1e-4
     finally:
         world.close()
+
+
+@pytest.mark.parametrize("speed", [0.015, 0.05])
+def test_sleeping_does_not_freeze_an_object_that_moves(speed: float) -> None:
+    """With ``sim.physics.sleeping`` only rest sleeps: the quickstart's box, frictionless on a frictionless table and
+    pushed at ``speed`` (m/s, above ``physics.rest_speed``), is still sliding 3 s later and has covered the distance
+    that speed gives (at Bullet's own sleep threshold it froze after 2 s)."""
+    cfg = compose(["sim.physics.object_friction=0.0", "sim.physics.table_friction=0.0", "sim.physics.sleeping=true"])
+    assert speed > cfg.sim.physics.rest_speed
+    world = World.build(_quickstart_with(), cfg)
+    try:
+        body = world.body_ids["pick"]
+        x0 = world.client.getBasePositionAndOrientation(body)[0][0]
+        world.client.resetBaseVelocity(body, [speed, 0.0, 0.0], [0.0, 0.0, 0.0])
+        for _ in range(720):
+            world.client.stepSimulation()
+        x1 = world.client.getBasePositionAndOrientation(body)[0][0]
+        assert world.client.getBaseVelocity(body)[0][0] > 0.5 * speed
+        assert x1 - x0 == pytest.approx(3.0 * speed, rel=0.35)
+    finally:
+        world.close()

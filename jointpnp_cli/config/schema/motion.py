@@ -86,7 +86,7 @@ class PipelineConfig:
     in_hand_tol_m: float = 0.005
     in_hand_replace: bool = True  # a release that cannot land the object as planned: plan the placement again
     in_hand_checks: int = 2  # at most: the first after the transfer, each next at the pre-place a re-plan moved to
-    pictures: str = "all"  # all | final | none: a trial's PNGs (scene, grasp, place, final; each ≈ 0.6 s to render)
+    pictures: str = "all"  # all | final | none: a trial's PNGs (scene, grasp, place, final; each ≈ 0.2 s to render)
     video: str = "none"  # none | failures | all: a trial writes execution.mp4 (failures: only when not placed)
     # frames per simulated second, px (the render camera of sim.render, at this size): a frame costs 0.078 s at
     # 480 × 360 and 0.038 s at 320 × 240, so a benchmark's failure videos at 10 fps and 480 × 360 were a quarter of

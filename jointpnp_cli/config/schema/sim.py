@@ -26,10 +26,10 @@ class CameraConfig:
 
 @dataclass
 class RenderConfig:
-    """Pictures for people (`pnp render`)."""
+    """Pictures for people (`pnp render`, a trial's PNGs): 640 × 480 renders in 0.16 s, 960 × 720 in 0.37 s."""
 
-    width: int = 960
-    height: int = 720
+    width: int = 640
+    height: int = 480
     fov_deg: float = 50.0
     eye: list[float] = field(default_factory=lambda: [1.9, -1.35, 1.55])
     target: list[float] = field(default_factory=lambda: [0.5, 0.0, 0.1])
@@ -54,10 +54,12 @@ class PhysicsConfig:
     table_friction: float = 0.5
     settle_s: float = 1.0  # simulated seconds to let a new scene come to rest
     rest_speed: float = 0.01  # m/s: below this an object counts as at rest
-    # resting objects may sleep (Bullet's deactivation: not solved until something awake touches them). Off until a
-    # full benchmark: it changes outcomes; it cut the summed execution time by 23 % on the first 32 clutter_pack
-    # scenes (placed 77 of 96 trials against 75) and by 17 % on the first 30 unreachable_target scenes (71 of 90
-    # both ways; docs/benchmark/speed/sleeping/; issue 16)
+    # resting objects may sleep (Bullet's deactivation: an object slower than rest_speed for 2 s is not solved until
+    # something awake touches it; at Bullet's own threshold, 0.22 m/s, a frictionless box sliding at 0.05 m/s froze).
+    # Off: the robot does not wake what it touches — in stack_003 (seed of the benchmark) the second block, asleep on
+    # its table, was not touched by the closing fingers and stayed behind (awake: grasped and placed). On the first 30
+    # unreachable_target and 32 clutter_pack scenes it cut the summed execution by 17 % and 23 % (docs/benchmark/
+    # speed/sleeping/; issue 16)
     sleeping: bool = False
 
 
