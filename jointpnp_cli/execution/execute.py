@@ -62,8 +62,7 @@ SUPPORT_BAND = 0.01  # m: contacts this close to the carried object's lowest poi
 GUARD_EVERY = 4  # physics steps between the guarded descent's support checks (60 Hz)
 UNLOAD_STEP = 0.0005  # m of palm travel per step of backing off a pressed placement
 UNLOAD_FACTOR = 1.2  # the support may push with this × the object's weight (the hand no longer presses)
-# the object must stay in the hand
-CARRY_PHASES = frozenset({"lift", "hold", "transfer", "adjust", "descend", "touchdown"})
+CARRY_PHASES = frozenset({"lift", "hold", "transfer", "adjust", "descend", "touchdown"})  # the object stays in hand
 
 
 @dataclass(frozen=True)
@@ -148,7 +147,7 @@ class _Runner:
         )  # fmt: skip
 
     def step(self) -> None:
-        """One physics step: distal springs, the step, the tracking error, the hook."""
+        """One physics step: distal springs, the step, the tracking error, the checks (waking, speeds), the hook."""
         self.hand.pre_step()
         self.client.stepSimulation()
         self.step_count += 1
@@ -157,6 +156,7 @@ class _Runner:
         q = np.array([s[0] for s in self.client.getJointStates(self.robot, self.world.arm_joints)])
         ph.track(np.abs(q - self.q_cmd))
         if ph.steps % self.ex.check_every == 0:
+            self.world.wake_near_robot()
             speeds = {n: _finite_or_inf(self.world.object_speed(n)) for n in self.world.body_ids}
             ph.peak_speed = max(ph.peak_speed, *speeds.values(), 0.0)
             ph.pick_peak_speed = max(ph.pick_peak_speed, speeds[self.pick])

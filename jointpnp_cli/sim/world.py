@@ -29,6 +29,7 @@ DROP_GAP = 0.001  # m: objects are spawned this far above their table, then sett
 DROP_SETTLE_S = 4.0  # s (simulated): the most a dropped object (settle: true) is given to come to rest
 REST_WINDOW_S = 0.3  # s: a dropped object is at rest once it has been still this long
 REST_SPIN = 0.05  # rad/s: … turning slower than this
+WAKE_DISTANCE = 0.05  # m: with physics.sleeping, an object this near the robot is woken (see wake_near_robot)
 
 
 class World:
@@ -139,6 +140,16 @@ class World:
     def object_speed(self, name: str) -> float:
         lin, _ = self.client.getBaseVelocity(self.body_ids[name])
         return float(np.linalg.norm(lin))
+
+    def wake_near_robot(self) -> None:
+        """Wake every object within :data:`WAKE_DISTANCE` of the robot (with ``physics.sleeping``; else nothing to
+        do): a sleeping object is not always woken by the hand that reaches it — in ``stack_003`` a block that had
+        slept on its table through the step before let the closing fingers pass without a contact."""
+        if not self.cfg.sim.physics.sleeping or self.robot_id is None:
+            return
+        for body in self.body_ids.values():
+            if self.client.getClosestPoints(self.robot_id, body, WAKE_DISTANCE):
+                self.client.changeDynamics(body, -1, activationState=pybullet.ACTIVATION_STATE_WAKE_UP)
 
     def save_state(self) -> int:
         return int(self.client.saveState())

@@ -194,9 +194,12 @@ def test_tilt_and_region_distance() -> None:
 def test_pick_and_place_of_a_box_succeeds(quickstart: PickPlaceMotion, cfg: Config) -> None:
     held: dict[str, list[bool]] = {}
     iterations: dict[str, set[int]] = {}
+    speed_at_start: dict[str, float] = {}
 
     def holds(info: StepInfo) -> None:  # the hook sees every 8th step
-        held.setdefault(info.phase, []).append(info.hand.holds(info.world.body_ids["pick"]))
+        pick = info.world.body_ids["pick"]
+        held.setdefault(info.phase, []).append(info.hand.holds(pick))
+        speed_at_start.setdefault(info.phase, max(map(abs, sum(info.world.client.getBaseVelocity(pick), ()))))
         solver = info.world.client.getPhysicsEngineParameters()["numSolverIterations"]
         iterations.setdefault(info.phase, set()).add(solver)
 
@@ -217,6 +220,8 @@ def test_pick_and_place_of_a_box_succeeds(quickstart: PickPlaceMotion, cfg: Conf
         assert ex.tracking_max < 0.02 and max(p.palm_error_m for p in ex.phases) < 0.002
         assert ex.sim_s == pytest.approx(sum(p.sim_s for p in ex.phases)) and ex.wall_s > 0
         assert all(held["transfer"]) and not any(held["to_pregrasp"]) and not any(held["settle"])
+        # the box is asleep when the hand comes (sim.physics.sleeping: exactly still), and the hand wakes it
+        assert cfg.sim.physics.sleeping and speed_at_start["approach"] == 0.0 < speed_at_start["lift"]
         assert len(held["transfer"]) == pytest.approx(transfer.sim_s * 240 / 8, abs=2)
         # the empty hand's way to the pre-grasp: faster and with fewer solver iterations, the rest as configured
         free, physics = cfg.execution.free_joint_speed, cfg.sim.physics

@@ -121,8 +121,8 @@ def test_a_heavy_ball_sinks_by_its_weight_on_one_contact_and_is_accepted(cfg: Co
 
 @pytest.mark.parametrize("sleeping", [False, True])
 def test_a_resting_object_sleeps_only_when_allowed(sleeping: bool) -> None:
-    """``sim.physics.sleeping``: after 3 s at rest the quickstart's box is asleep (not solved: exactly still);
-    by default it is solved every step (its resting contact leaves a jitter of ~1e-7 m/s)."""
+    """``sim.physics.sleeping`` (the default): after 3 s at rest the quickstart's box is asleep (not solved: exactly
+    still); without it it is solved every step (its resting contact leaves a jitter of ~1e-7 m/s)."""
     world = World.build(_quickstart_with(), compose([f"sim.physics.sleeping={str(sleeping).lower()}"]))
     try:
         for _ in range(720):

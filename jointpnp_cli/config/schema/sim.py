@@ -54,13 +54,12 @@ class PhysicsConfig:
     table_friction: float = 0.5
     settle_s: float = 1.0  # simulated seconds to let a new scene come to rest
     rest_speed: float = 0.01  # m/s: below this an object counts as at rest
-    # resting objects may sleep (Bullet's deactivation: an object slower than rest_speed for 2 s is not solved until
-    # something awake touches it; at Bullet's own threshold, 0.22 m/s, a frictionless box sliding at 0.05 m/s froze).
-    # Off: the robot does not wake what it touches — in stack_003 (seed of the benchmark) the second block, asleep on
-    # its table, was not touched by the closing fingers and stayed behind (awake: grasped and placed). On the first 30
-    # unreachable_target and 32 clutter_pack scenes it cut the summed execution by 17 % and 23 % (docs/benchmark/
-    # speed/sleeping/; issue 16)
-    sleeping: bool = False
+    # resting objects sleep (Bullet's deactivation: an object slower than rest_speed for 2 s is not solved until
+    # something awake touches it; execution wakes whatever comes within 5 cm of the robot, since the closing fingers
+    # did not always touch a block asleep; at Bullet's own threshold, 0.22 m/s, a frictionless box sliding at 0.05 m/s
+    # froze). It cut the summed execution by 17 % and 23 % on the first 30 unreachable_target and 32 clutter_pack
+    # scenes (docs/benchmark/speed/sleeping/; issue 16)
+    sleeping: bool = True
 
 
 @dataclass
