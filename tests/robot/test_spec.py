@@ -67,7 +67,7 @@ def test_pnp_plan_rejects_a_robot_override_before_any_work(tmp_path: Path) -> No
 
 def test_a_run_from_before_robots_were_data_loads_with_the_iiwa(tmp_path: Path) -> None:
     """A run folder's config.yaml of that time held only the home and the stow offset under ``robot``."""
-    own = yaml.safe_load((ROOT / "docs" / "benchmark" / "default" / "config.yaml").read_text())
+    own = yaml.safe_load((ROOT / "docs" / "benchmark" / "cf6155b" / "config.yaml").read_text())
     own["robot"] = {"home": own["robot"]["home"], "stow_offset": own["robot"]["stow_offset"]}
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(own))
     cfg = load_run_config(tmp_path)

@@ -175,7 +175,8 @@ def test_blocks_are_stacked_each_on_the_one_before(tmp_path: Path) -> None:
     to touchdown and lost at or after its release (measured at 3a39fc4: one placed, the second tips over, 91°, as
     the fingers open — issue 14's release failure; at c215fe5 two, the third 6 cm off the second; since 213a17b
     three, the fourth knocks the stack over as the fingers open, and the arm's move home through the fallen blocks
-    throws them: ``exploded`` at ``to_home``), and the pictures are written."""
+    throws them: ``exploded`` at ``to_home``; since 5609745, resting objects asleep and woken near the robot, four,
+    the fifth knocks the stack over), and the pictures are written."""
     seed = trial_seed(0, "stack", "stack_003", 0)
     result = runner.invoke(app, ["plan", str(STACK.with_name("stack_003.yaml")), "--out", str(tmp_path), f"seed={seed}",
                                  "sim.render.width=320", "sim.render.height=240"])  # fmt: skip

@@ -15,8 +15,8 @@ sim:
     arc_deg: 120.0
     renderer: tiny
   render:
-    width: 960
-    height: 720
+    width: 640
+    height: 480
     fov_deg: 50.0
     eye:
     - 1.9
@@ -40,6 +40,7 @@ sim:
     table_friction: 0.5
     settle_s: 1.0
     rest_speed: 0.01
+    sleeping: true
 perception:
   voxel_dim: 32
   voxel_fill: 26

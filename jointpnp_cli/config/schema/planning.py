@@ -81,9 +81,9 @@ class PlanningConfig:
     finger_spacing: float = 0.02
     grasp_samples: int = 64  # MDN draws per initialisation round (palms inside the object box rejected)
     n_inits: int = 6  # initialisations solved (joint: grasp × best place; sequential: per stage); 4 planned 23 %
-    # faster for the same mean G on the 30 perf_plan scenes, but placed fewer in physics: on the first 68
-    # unreachable_target scenes joint 54 against 61, sequential 48 against 56 (of the changed plans, joint +4 −7,
-    # sequential +6 −13; issue 16)
+    # faster for the same mean G on the 30 perf_plan scenes but placed fewer in physics: on the first 73
+    # unreachable_target scenes joint 58 against 66, sequential 51 against 60 of 72 (of the changed plans +4 −8 and
+    # +6 −14; sampling, whose plans do not depend on it, +5 −3; docs/benchmark/speed/n_inits_4/; issue 16)
     place_candidates: int = 24  # ranked free cells IK-checked per grasp
     yaws: int = 8  # yaws of the place prior (evenly spaced over 2π)
     prior_cell: float = 0.01  # place-prior grid cell (m)
