@@ -31,7 +31,7 @@ QUICKSTART = REPO_ROOT / "scenes" / "examples" / "quickstart.yaml"
 
 def two_cups() -> SceneSpec:
     """``inline_002`` cut to its first two cups on the same world; both are placed with this seed (a sequence stops
-    at a failed step: ``inline_001``'s first cup is lost since the planner solves 4 initialisations, not 6)."""
+    at a failed step, and ``inline_001``'s first cup was lost at 5609745)."""
     scene = load_scene(REPO_ROOT / "scenes" / "inline" / "inline_002.yaml")
     return replace(scene, name="inline_two", task=replace(scene.task, sequence=scene.task.sequence[:2]))
 
