@@ -2,7 +2,8 @@
 
 It plans and simulates nothing: it returns a made-up :class:`TrialRecord` whose successes are a pure function
 of the seed (so tests can check pairing and determinism), after writing its pid to ``pid.txt`` and the top-level
-modules it started with (those its process had imported before it was called) to ``modules.txt``, and behaving as
+modules it started with (those its process had imported before it was called) to ``modules.txt`` and the names of
+its environment variables to ``environ.txt``, and behaving as
 the scene's ``extra["fake"]`` asks:
 
 * ``ok`` (default): return at once (``extra["sleep"]`` or ``$PNP_FAKE_SLEEP`` seconds later, if given);
@@ -61,6 +62,7 @@ def run_trial(
         Path(out_dir).mkdir(parents=True, exist_ok=True)
         (Path(out_dir) / "pid.txt").write_text(str(os.getpid()))
         (Path(out_dir) / "modules.txt").write_text("\n".join(sorted(m for m in sys.modules if "." not in m)))
+        (Path(out_dir) / "environ.txt").write_text("\n".join(sorted(os.environ)))
     _behave(mode, extra)
     grasp, place = fake_successes(seed, method)
     if out_dir is not None:

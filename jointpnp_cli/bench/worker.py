@@ -40,6 +40,12 @@ if TYPE_CHECKING:
 
 DEFAULT_TRIAL_FN = "jointpnp_cli.trial.run:run_trial"
 THREAD_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+# Dask's nanny starts its workers with MALLOC_TRIM_THRESHOLD_=65536 (glibc hands every freed block over 64 kB back
+# to the system), and the trials' children inherited it: each trial's numpy, torch and PyBullet buffers were mapped
+# anew for every use. Measured on one joint trial forked as in a benchmark: 454k page faults, 0.94 s of system time
+# and its planning's init 1.09 s with it; 88k, 0.22 s and 0.54 s without (issue 16). A child is one short trial:
+# glibc's own threshold suits it.
+CHILD_ENV_UNSET = ("MALLOC_TRIM_THRESHOLD_",)
 PRELOAD = ("jointpnp_cli.bench.worker", "jointpnp_cli.config", "jointpnp_cli.scene.spec")  # what unpickles a task
 # imported lazily by the library, but by every trial (the in-hand check's ICP): 1.9 s each when a child imports it
 HEAVY = ("open3d",)
@@ -267,6 +273,8 @@ def _start(task: TrialTask, result_path: str, mode: str) -> _Child:
 def run_task(task: TrialTask, mode: str = "auto") -> TrialRecord:
     """Run ``task`` in a child process (``mode``: ``auto``, ``fork`` (forkserver) or ``spawn``); always a row."""
     limit_threads()
+    for name in CHILD_ENV_UNSET:  # before the forkserver starts: glibc reads it when a process starts
+        os.environ.pop(name, None)
     os.environ[WORKER_PID_ENV] = str(os.getpid())  # children can tell which worker runs them (diagnostics, tests)
     out_dir = Path(task.out_dir)
     shutil.rmtree(out_dir, ignore_errors=True)  # files of an interrupted earlier attempt would mislead

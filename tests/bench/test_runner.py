@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 import shutil
 import time
 from collections import Counter
@@ -68,6 +69,18 @@ def test_rows_written_once_with_paired_seeds(client: Any, cfg: Config, tmp_path:
         assert (tmp_path / "trials" / f"{r.scene}__{r.method}__{r.repeat}" / "outcome.json").is_file()
     assert all(len(s) == 1 for s in seeds.values()), "both methods of a (scene, repeat) share one seed"
     assert len({next(iter(s)) for s in seeds.values()}) == 6, "different scenes and repeats get different seeds"
+
+
+def test_trials_start_without_the_nannys_malloc_trim(client: Any, cfg: Config, tmp_path: Path) -> None:
+    """Dask's nanny gives its workers MALLOC_TRIM_THRESHOLD_=65536, under which a real trial's buffers are mapped
+    anew at every use (5× the page faults, 4× the system time); the trial's child (forked from the worker's
+    forkserver) starts without it, while the worker keeps it."""
+    assert set(client.run(os.environ.get, "MALLOC_TRIM_THRESHOLD_").values()) == {"65536"}
+    tasks = grid(cfg, tmp_path, fake_scenes("ok"), repeats=1)
+    run_grid(tasks, tmp_path / "trials.csv", client)
+    for method in ("joint", "sequential"):
+        names = (tmp_path / "trials" / f"fake_000_ok__{method}__0" / "environ.txt").read_text().split()
+        assert "PNP_BENCH_WORKER_PID" in names and "MALLOC_TRIM_THRESHOLD_" not in names
 
 
 def test_resume_completes_an_interrupted_file_without_duplicates(client: Any, cfg: Config, tmp_path: Path) -> None:
