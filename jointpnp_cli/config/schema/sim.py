@@ -57,8 +57,8 @@ class PhysicsConfig:
     # resting objects sleep (Bullet's deactivation: an object slower than rest_speed for 2 s is not solved until
     # something awake touches it; execution wakes whatever comes within 5 cm of the robot, since the closing fingers
     # did not always touch a block asleep; at Bullet's own threshold, 0.22 m/s, a frictionless box sliding at 0.05 m/s
-    # froze). In the default run at 0bf0339 (docs/benchmark/default/) it cut execution, relative to the planning time
-    # of the same plans, by 16 % on clutter_pack and 8 % on unreachable_target, placing as many as cf6155b (issue 16)
+    # froze). In the default run at 0bf0339 (docs/benchmark/speed/0bf0339/) it cut execution, relative to the planning
+    # time of the same plans, by 16 % on clutter_pack and 8 % on unreachable_target, placing as cf6155b did (issue 16)
     sleeping: bool = True
 
 
