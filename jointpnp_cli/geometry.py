@@ -74,6 +74,26 @@ def tilt_angle(quat: ArrayLike) -> float:
     return float(np.arccos(np.clip(z_axis[2], -1.0, 1.0)))
 
 
+def tilt_from_level(rot: np.ndarray) -> float:
+    """Degrees between world z and the axis of the frame ``rot`` (3, 3, world ← body) nearest it: 0 when the body
+    stands level on one of its box's faces."""
+    return float(np.degrees(np.arccos(np.clip(np.abs(rot[2, :]).max(), 0.0, 1.0))))
+
+
+def levelled(pose: np.ndarray) -> np.ndarray:
+    """``pose`` (4, 4, world ← body) turned about its origin by the least rotation that makes its axis nearest world
+    z vertical (see :func:`tilt_from_level`): a body placed tilted, stood level on that face."""
+    rot = pose[:3, :3]
+    k = int(np.argmax(np.abs(rot[2, :])))
+    axis = rot[:, k] * np.sign(rot[2, k])
+    cross = np.cross(axis, [0.0, 0.0, 1.0])
+    angle = np.arctan2(np.linalg.norm(cross), axis[2])
+    out = pose.copy()
+    if np.linalg.norm(cross) > 0.0:
+        out[:3, :3] = Rotation.from_rotvec(cross / np.linalg.norm(cross) * angle).as_matrix() @ rot
+    return out
+
+
 @dataclass(frozen=True)
 class Pose:
     """A rigid pose: ``position`` (3,) in m and ``quat`` (4,) as (x, y, z, w)."""

@@ -234,12 +234,27 @@ class _Runner:
 
     def touchdown(self, descend: Segment) -> None:
         """Guarded end of the descent: keep going down the descent's last joint-space direction at
-        ``touchdown_speed`` until the carried object touches something other than the hand (or ``touchdown`` m
-        more), so that it is released resting rather than dropped from the planned height (≤ the rest band)."""
+        ``touchdown_speed`` until what the carried object rests on carries ``touchdown_load`` × its weight (or
+        ``touchdown`` m more), so that it is released resting rather than dropped from the planned height (≤ the
+        rest band). At first contact it still hangs in the fingers, and a squeeze relaxed there drops it onto its
+        support (`unreachable_target_011`: 0.10 m/s)."""
         self.begin("touchdown")
-        if not self.supported():
-            self._lower(descend, self.ex.touchdown, until_supported=True)
+        load = self.ex.touchdown_load * self.weight()
+        if self.support_force() < load or not self.supported():
+            self._lower(descend, self.ex.touchdown, lambda: self.supported() and self.support_force() >= load)
         self.command(self.world.arm_q(), np.zeros(self.world.robot_spec.n_arm))
+        self.end()
+
+    def relax(self, seconds: float) -> None:
+        """Phase ``relax``: the squeeze let go over ``seconds`` (the hand's force from ``close_force`` down to
+        ``relax_force``, geometrically, the fingers held where they are), the arm still."""
+        self.begin("relax")
+        self.command(self.q_cmd, np.zeros_like(self.q_cmd))
+        n = max(1, round(seconds / self.dt))
+        angles = self.hand.relax(0.0)
+        for k in range(1, n + 1):
+            self.hand.relax(k / n, angles)
+            self.step()
         self.end()
 
     def unload(self, descend: Segment) -> None:
@@ -252,7 +267,7 @@ class _Runner:
             self.end()
             return
         up = (descend.q[0] - descend.q[-1]) / length  # rad per metre of palm travel back up
-        weight = self.client.getDynamicsInfo(self.body, -1)[0] * 9.81
+        weight = self.weight()
         for _ in range(round(self.ex.touchdown / UNLOAD_STEP)):
             if self.support_force() <= UNLOAD_FACTOR * weight:
                 break
@@ -261,12 +276,17 @@ class _Runner:
                 self.step()
         self.end()
 
+    def weight(self) -> float:
+        """The carried object's weight (N)."""
+        return float(self.client.getDynamicsInfo(self.body, -1)[0] * 9.81)
+
     def support_force(self) -> float:
         """Total normal force (N) on the carried object from bodies other than the robot."""
         return float(sum(c[9] for c in self.client.getContactPoints(bodyA=self.body) if c[2] != self.robot))
 
-    def _lower(self, descend: Segment, distance: float, until_supported: bool = True) -> None:
-        """Move on down the descent's last joint-space direction by up to ``distance`` m of palm travel."""
+    def _lower(self, descend: Segment, distance: float, until: Callable[[], bool]) -> None:
+        """Move on down the descent's last joint-space direction by up to ``distance`` m of palm travel, checking
+        ``until`` every step."""
         length = descend.length_m or 0.0
         if len(descend.q) < 2 or length <= 0 or distance <= 0:
             return
@@ -276,7 +296,7 @@ class _Runner:
         for k in range(1, n + 1):
             self.command(q0 + step * distance * k / n, step * self.ex.touchdown_speed)
             self.step()
-            if until_supported and k % GUARD_EVERY == 0 and self.supported():
+            if until():
                 break
 
     def supported(self) -> bool:
@@ -390,8 +410,7 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion, adjust: Adjust | None = N
 def _release(run: _Runner, descend: Segment, retract: Segment) -> bool:
     """From touchdown: relax the squeeze, stop pressing, open the fingers gently, retract; False when blocked."""
     ex, hand = run.ex, run.hand
-    hand.relax()
-    run.still("relax", ex.relax_s)
+    run.relax(ex.relax_s)
     run.unload(descend)
     run.grip = None
     run.still("ease", hand.ease_open())

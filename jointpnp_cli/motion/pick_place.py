@@ -33,6 +33,7 @@ import numpy as np
 
 from jointpnp_cli.config import MotionConfig
 from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.geometry import levelled, tilt_from_level
 from jointpnp_cli.motion.checker import JointVector, MotionChecker, table_name
 from jointpnp_cli.motion.free import MotionError, tilt
 from jointpnp_cli.motion.straight import STRAIGHT_TILTS, StraightPlanner, anchor_zone, palm_ik
@@ -140,30 +141,36 @@ def plan_release(plan: Any, scene: Any, obs: Any, q_now: JointVector, palm_in_ob
     a free ``adjust`` motion from ``q_now`` (the transfer's end) to the new pre-place, the object attached as sensed.
     Same perceived world and relaxations as :func:`plan_pick_place`.
 
-    A placement at the reach's edge may put the corrected palm out of reach (the plan's own palm just within it), and
-    a corrected palm turned about the vertical may hit a neighbour with the open hand: then other landings of the
-    object, upright as planned, are tried (:func:`release_landings`, up to ``motion.release_reach`` nearer the base);
-    the first with IK, descent and retract is taken (the last one's failure else)."""
+    Each landing is tried stood level first (``motion.release_level``: the plan may tilt the object by up to
+    ``planning.upright_tol_deg`` plus the solver's tolerance, and an object let go tilted drops onto its face), then
+    as planned. A placement at the reach's edge may put the corrected palm out of reach (the plan's own palm just
+    within it), and a corrected palm turned about the vertical may hit a neighbour with the open hand: then other
+    landings of the object are tried (:func:`release_landings`, up to ``motion.release_reach`` nearer the base); the
+    first with IK, descent and retract is taken (the last one's failure else); the release's ``landing`` says which."""
     mcfg, stages = cfg.motion if isinstance(cfg, Config) else cfg, _Stages()
     with _checker(plan, scene, obs, cfg, stages) as ch:
         try:
             mp = MotionPlanner(ch, mcfg, seed)
-            shift, descend, retract = _release_end(mp, stages, plan, scene, obs, palm_in_object, support)
+            shift, landing, descend, retract = _release_end(mp, stages, plan, scene, obs, palm_in_object, support)
             adjust = stages.run("adjust", lambda: mp.free(np.asarray(q_now), descend[0], "no_motion_to_preplace"))
         except _StageFailure as exc:
             return exc.failure
     return ReleaseMotion(Segment("adjust", adjust), Segment("descend", descend, True, mcfg.preplace_offset),
-                         Segment("retract", retract, True, mcfg.retract), dict(stages.times), shift)  # fmt: skip
+                         Segment("retract", retract, True, mcfg.retract), dict(stages.times), shift,
+                         landing)  # fmt: skip
 
 
 RELEASE_REACH_STEP = 0.005  # m: plan_release's landings toward the base
+LEVEL_MIN_DEG = 0.05  # a landing tilted less than this is level already
 
 
-def release_landings(plan: Any, palm_in_object: np.ndarray, reach: float) -> Iterator[tuple[float, np.ndarray]]:
+def release_landings(plan: Any, palm_in_object: np.ndarray, reach: float,
+                     level: bool = True) -> Iterator[tuple[float, np.ndarray]]:  # fmt: skip
     """``(shift, object pose)`` of the landings :func:`plan_release` tries, in order: the plan's ``object_place``,
     then the same turned about the vertical so that the palm keeps the plan's heading (a grasp turned in the hand
     about the vertical; the hand then clears the neighbours as planned), each moved toward the robot's base (the
-    world origin) by ``RELEASE_REACH_STEP`` at a time up to ``reach`` m."""
+    world origin) by ``RELEASE_REACH_STEP`` at a time up to ``reach`` m; with ``level``, each pose first stood level
+    (:func:`~jointpnp_cli.geometry.levelled`) where it is tilted by more than ``LEVEL_MIN_DEG``."""
     place = np.asarray(plan.object_place, dtype=float)
     inward = -place[:3, 3] * np.array([1.0, 1.0, 0.0])
     inward /= max(float(np.linalg.norm(inward)), 1e-9)
@@ -172,7 +179,9 @@ def release_landings(plan: Any, palm_in_object: np.ndarray, reach: float) -> Ite
     c, s = np.cos(yaw), np.sin(yaw)
     turned = place.copy()
     turned[:3, :3] = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ place[:3, :3]
-    poses = (place, turned) if abs(yaw) > np.radians(1.0) else (place,)
+    planned = (place, turned) if abs(yaw) > np.radians(1.0) else (place,)
+    tilted = level and tilt_from_level(place[:3, :3]) > LEVEL_MIN_DEG
+    poses = [option for pose in planned for option in ((levelled(pose), pose) if tilted else (pose,))]
     for shift in np.arange(0.0, reach + 1e-9, RELEASE_REACH_STEP):
         for pose in poses:
             landing = pose.copy()
@@ -181,18 +190,19 @@ def release_landings(plan: Any, palm_in_object: np.ndarray, reach: float) -> Ite
 
 
 def _release_end(mp: MotionPlanner, stages: _Stages, plan: Any, scene: Any, obs: Any, palm_in_object: np.ndarray,
-                 support: tuple[str, ...]) -> tuple[float, np.ndarray, np.ndarray]:  # fmt: skip
-    """``(shift, descend, retract)`` of :func:`plan_release`'s first landing that works (the last failure else)."""
+                 support: tuple[str, ...]) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
+    """``(shift, landing, descend, retract)`` of :func:`plan_release`'s first landing that works (the last failure
+    else)."""
     ch, q_seed = mp.checker, np.asarray(plan.q_place, dtype=float)
     touch = _place_touch(scene, support, mp.cfg)
     failure: _StageFailure | None = None
-    for shift, landing in release_landings(plan, palm_in_object, mp.cfg.release_reach):
+    for shift, landing in release_landings(plan, palm_in_object, mp.cfg.release_reach, mp.cfg.release_level):
         try:
             q_place = stages.run("descend", partial(_ik, ch, q_seed, landing @ palm_in_object))
             ch.detach(landing)
             retract = _retract(mp, stages, q_place, obs.pick, touch)
             ch.attach(q_place, palm_in_object)
-            return shift, _descend(mp, stages, q_place, touch), retract
+            return shift, landing, _descend(mp, stages, q_place, touch), retract
         except _StageFailure as exc:
             failure = exc
     assert failure is not None

@@ -63,10 +63,12 @@ class ReleaseMotion:
     """The release re-planned for the carried object's sensed pose in the hand
     (:func:`~jointpnp_cli.motion.pick_place.plan_release`): ``adjust`` from where the transfer ended to the new
     pre-place, then ``descend`` and ``retract``, in place of the motion's own; ``times`` per segment (s);
-    ``shift`` (m): how much nearer the robot's base than the plan's placement it lands the object."""
+    ``shift`` (m): how much nearer the robot's base than the plan's placement it lands the object; ``landing``: the
+    object pose (4, 4, world) it lands the object at (None: the plan's ``object_place``)."""
 
     adjust: Segment
     descend: Segment
     retract: Segment
     times: dict[str, float] = field(default_factory=dict)
     shift: float = 0.0
+    landing: np.ndarray | None = None

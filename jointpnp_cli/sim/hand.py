@@ -140,16 +140,20 @@ class HandController:
         self._proximals(s.close_target, s.close_force, s.close_velocity)
         self.command = "closed"
 
-    def relax(self) -> None:
-        """Hold the proximals where they are with only ``relax_force``: the squeeze goes, the fingers stay. The first
+    def relax(self, fraction: float = 1.0, angles: list[float] | None = None) -> list[float]:
+        """Hold the proximals at ``angles`` (default: where they are; returned) with a force ``fraction`` of the way
+        from ``close_force`` down to ``relax_force`` (geometrically): the squeeze goes, the fingers stay. The first
         half of a gentle release — opening straight from a 2 N·m squeeze lets the contacts' stored penetration
-        push the object (measured: flung at 1 m/s, then fallen over)."""
-        angles = self._angles(self.proximal_joints)
-        for j, angle in zip(self.proximal_joints, angles, strict=True):
-            self.client.setJointMotorControl2(
-                self.body, j, pybullet.POSITION_CONTROL, targetPosition=angle, force=self.settings.relax_force
-            )
+        push the object (measured: flung at 1 m/s, then fallen over), and so does a squeeze dropped in one step
+        (0.14 m/s in the first step, `unreachable_target_011`); execution ramps ``fraction`` from 0 to 1."""
+        s = self.settings
+        held = self._angles(self.proximal_joints) if angles is None else angles
+        force = s.close_force * (s.relax_force / s.close_force) ** float(np.clip(fraction, 0.0, 1.0))
+        for j, angle in zip(self.proximal_joints, held, strict=True):
+            self.client.setJointMotorControl2(self.body, j, pybullet.POSITION_CONTROL, targetPosition=angle,
+                                              force=force)  # fmt: skip
         self.command = "relaxed"
+        return list(held)
 
     def open(self) -> None:
         """Open the proximals (to ``open_target``); the distals follow by their springs."""

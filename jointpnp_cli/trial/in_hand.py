@@ -12,11 +12,12 @@ released tilted falls over or is let go loudly. After the transfer, :func:`in_ha
    simulator's object); of the object frames equivalent under the half turns of its box, the one nearest the guess
    is its pose now (a box turned by a half turn fits its cloud as well); that gives the palm's pose in it;
 3. computes where the planned release would put it (the plan's palm at place with the sensed grasp) and, when that
-   is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place``, plans a release
-   that puts it there (:func:`~jointpnp_cli.motion.pick_place.plan_release`); where none of that release's
-   landings can be reached or released (``pipeline.in_hand_replace``; not on a stack), the placement is planned
-   again for the grasp as sensed (:func:`~jointpnp_cli.planning.plan.replan_place`: the placement problem alone,
-   on the scene sensed at the pick) and the release planned to it.
+   is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place`` or tilted more
+   than ``in_hand_tilt_tol_deg`` from level, plans a release that puts it there, stood level where it can
+   (:func:`~jointpnp_cli.motion.pick_place.plan_release`); where none of that release's landings can be reached or
+   released and the landing is off by more than the turn or shift (``pipeline.in_hand_replace``; not on a stack),
+   the placement is planned again for the grasp as sensed (:func:`~jointpnp_cli.planning.plan.replan_place`: the
+   placement problem alone, on the scene sensed at the pick) and the release planned to it.
 
 Anything short of a registered pose and a full re-planned release keeps the motion's own release. After a re-planned
 release's ``adjust`` move the check runs again at the new pre-place (up to ``pipeline.in_hand_checks`` in all): the
@@ -35,7 +36,7 @@ import numpy as np
 
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.execution.execute import Adjust
-from jointpnp_cli.geometry import Pose, invert_transform
+from jointpnp_cli.geometry import Pose, invert_transform, tilt_from_level
 from jointpnp_cli.mapping.tracking import register
 from jointpnp_cli.motion.pick_place import MotionFailure, plan_release
 from jointpnp_cli.motion.trajectory import ReleaseMotion
@@ -54,10 +55,10 @@ class InHandCheck:
     the grasp as sensed; ``adjusted``: the release was re-planned; else ``reason`` why not (``within_tolerance``,
     ``not_registered`` or the motion failure's reason); ``time_s``: sensing, registration and re-planning;
     ``shift_m``: how much nearer the robot's base than planned the re-planned release lands it (a placement at the
-    reach's edge, see :func:`plan_release`); ``landing_tilt_deg``: by how much of ``landing_deg`` the object's up
-    axis at the place would tilt; ``replaced_place``: where the plan's placement had no release for the grasp as
-    sensed, the object pose (4 × 4, row-major) of the placement planned again for it
-    (:func:`~jointpnp_cli.planning.plan.replan_place`) that this release lands it at."""
+    reach's edge, see :func:`plan_release`); ``landing_tilt_deg``: how far from level
+    (:func:`~jointpnp_cli.geometry.tilt_from_level`) it would land; ``replaced_place``: where the plan's placement
+    had no release for the grasp as sensed, the object pose (4 × 4, row-major) of the placement planned again for
+    it (:func:`~jointpnp_cli.planning.plan.replan_place`) that this release lands it at."""
 
     n_points: int
     fitness: float
@@ -82,12 +83,11 @@ def landing_error(palm_in_object_planned: np.ndarray, palm_in_object_now: np.nda
     return float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))), float(np.linalg.norm(err[:3, 3]))
 
 
-def landing_tilt(palm_in_object_planned: np.ndarray, palm_in_object_now: np.ndarray, up: np.ndarray) -> float:
-    """Degrees by which the planned release tilts the object's ``up`` axis (in its frame: world z at the place) when
-    it is grasped at ``palm_in_object_now`` instead of as planned: the angle between ``up`` and E ``up``."""
-    err = (palm_in_object_planned @ invert_transform(palm_in_object_now))[:3, :3]
-    u = up / np.linalg.norm(up)
-    return float(np.degrees(np.arccos(np.clip(u @ err @ u, -1.0, 1.0))))
+def landing_tilt(landing: np.ndarray, palm_in_object_planned: np.ndarray, palm_in_object_now: np.ndarray) -> float:
+    """Degrees from level (:func:`~jointpnp_cli.geometry.tilt_from_level`) at which a release planned to land the
+    object at ``landing`` (4, 4, world) puts it when it is grasped at ``palm_in_object_now`` instead of as planned:
+    at ``landing`` · E."""
+    return tilt_from_level((landing @ palm_in_object_planned @ invert_transform(palm_in_object_now))[:3, :3])
 
 
 HALF_TURNS = tuple(np.diag(d) for d in ((1, 1, 1, 1), (1, -1, -1, 1), (-1, 1, -1, 1), (-1, -1, 1, 1)))
@@ -108,13 +108,16 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
     assert plan.object_pick is not None and plan.palm_in_object is not None and plan.object_place is not None
     expected = [np.asarray(plan.palm_in_object)]  # the grasp the release about to run was planned for
     current = [plan]  # the plan it lands the object for (a placement planned again for the grasp as sensed)
+    landings = [np.asarray(plan.object_place)]  # where it lands the object (the plan's placement, or stood level)
     n_checks = len(log)
 
-    def release_for(palm_in_object: np.ndarray, q_now: np.ndarray) -> tuple[ReleaseMotion | MotionFailure, bool]:
-        """The release for the grasp as sensed (to the current plan's placement, else to one planned again for
-        it); True where the placement was planned again."""
+    def release_for(palm_in_object: np.ndarray, q_now: np.ndarray,
+                    off: bool) -> tuple[ReleaseMotion | MotionFailure, bool]:  # fmt: skip
+        """The release for the grasp as sensed (to the current plan's placement, else, where the landing is ``off``
+        by more than the turn or shift tolerated, to one planned again for it); True where the placement was
+        planned again."""
         release = plan_release(current[-1], request, obs, q_now, palm_in_object, cfg, seed, stack)
-        if isinstance(release, ReleaseMotion) or not pipe.in_hand_replace or request.task.cost == "stack":
+        if isinstance(release, ReleaseMotion) or not (off and pipe.in_hand_replace) or request.task.cost == "stack":
             return release, False
         moved = replan_place(request, obs, plan, palm_in_object, cfg, seed)
         if not moved.feasible:
@@ -145,17 +148,18 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
             return None
         object_now = nearest_equivalent(moved @ np.asarray(plan.object_pick), guess @ np.asarray(plan.object_pick))
         palm_in_object = invert_transform(object_now) @ palm_now.matrix()
-        up = np.asarray(current[-1].object_place)[2, :3]  # world z in the object frame at the place
-        error = (*landing_error(expected[-1], palm_in_object), landing_tilt(expected[-1], palm_in_object, up))
-        if error[0] <= pipe.in_hand_tol_deg and error[1] <= pipe.in_hand_tol_m:
+        error = (*landing_error(expected[-1], palm_in_object), landing_tilt(landings[-1], expected[-1], palm_in_object))
+        off = error[0] > pipe.in_hand_tol_deg or error[1] > pipe.in_hand_tol_m
+        if not off and error[2] <= pipe.in_hand_tilt_tol_deg:
             done(reg.fitness, len(fresh), error, "within_tolerance")
             return None
-        release, replaced = release_for(palm_in_object, q_now)
+        release, replaced = release_for(palm_in_object, q_now, off)
         if not isinstance(release, ReleaseMotion):
             done(reg.fitness, len(fresh), error, release.reason)
             return None
         done(reg.fitness, len(fresh), error, "", release.shift, replaced)
         expected.append(palm_in_object)
+        landings.append(np.asarray(current[-1].object_place) if release.landing is None else release.landing)
         return release
 
     return adjust

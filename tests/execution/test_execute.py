@@ -341,6 +341,30 @@ def test_a_tall_box_between_two_neighbours_is_released_without_disturbing_it(kin
 
 
 @pytest.mark.sim
+def test_the_squeeze_is_let_go_once_the_table_carries_the_box(kin: ArmKinematics, cfg: Config) -> None:
+    """The sugar box held with the palm on its top, set down: the touchdown goes on until the table carries the box's
+    weight (``execution.touchdown_load`` 1) and the release is quiet. Let go at first contact (load 0) the box
+    still hangs in the fingers when the squeeze goes, and it is not (measured: 0.087 m/s, in the retract)."""
+    motion = scripted_motion(kin, cfg, palm_down(PLACE_XY, BOX_TOP + 0.004), gap=0.0)
+    for load, quiet in ((1.0, True), (0.0, False)):
+        support: list[float] = []
+
+        def hook(info: StepInfo) -> None:
+            if info.phase == "relax" and not support:
+                body = info.world.body_ids["pick"]
+                contacts = info.world.client.getContactPoints(bodyA=body)
+                support.append(sum(c[9] for c in contacts if c[2] != info.world.robot_id))
+
+        loaded = replace(cfg, execution=replace(cfg.execution, touchdown_load=load))
+        with executed(motion, loaded, hook=hook) as r:
+            weight = 9.81 * r.world.client.getDynamicsInfo(r.world.body_ids["pick"], -1)[0]
+            assert r.outcome.place_success, r.outcome
+            assert support[0] >= 0.8 * weight or not quiet, (load, support, weight)  # as the relax begins
+            assert (r.execution.release_peak_speed <= 0.05) == quiet, [(p.name, p.pick_peak_speed) for p in
+                                                                      r.execution.phases]  # fmt: skip
+
+
+@pytest.mark.sim
 def test_an_adjusted_release_replaces_the_descent_and_the_retract(
     quickstart: PickPlaceMotion, kin: ArmKinematics, cfg: Config
 ) -> None:

@@ -12,9 +12,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 import torch
+from scipy.spatial.transform import Rotation
 
 from jointpnp_cli.config.compose import compose
-from jointpnp_cli.geometry import invert_transform
+from jointpnp_cli.geometry import invert_transform, levelled, tilt_from_level
 from jointpnp_cli.motion.checker import MotionChecker
 from jointpnp_cli.motion.pick_place import MotionFailure, plan_pick_place, plan_release, release_landings
 from jointpnp_cli.motion.straight import palm_ik
@@ -94,8 +95,9 @@ def test_plan_pick_place_without_a_solution_is_a_typed_failure(quickstart) -> No
 def test_plan_release_puts_an_object_turned_in_the_hand_where_the_plan_put_it(quickstart, tried) -> None:
     """The release re-planned for the box sensed turned 8° about the palm's x axis and 4 mm lower in the hand: the
     palm at the end of the new descent holds it at the plan's ``object_place``; ``adjust`` starts where the transfer
-    ended and joins the descent, the retract starts at the new place. For the grasp as planned, the place
-    configuration is the plan's own."""
+    ended and joins the descent, the retract starts at the new place; the box lands level (the plan's placement
+    tilts it within the solver's tolerance). Without levelling, for the grasp as planned, the place configuration is
+    the plan's own."""
     scene, cfg, _, obs = quickstart
     _, plan, motion = first_motion(tried)
     kin = arm_kinematics(robot_spec(cfg.robot))
@@ -107,13 +109,17 @@ def test_plan_release_puts_an_object_turned_in_the_hand_where_the_plan_put_it(qu
     assert isinstance(release, ReleaseMotion), release
     palm = kin.fk(torch.as_tensor(release.descend.end)).numpy()
     landed = palm @ invert_transform(turned)
+    assert tilt_from_level(plan.object_place[:3, :3]) > 0.1  # the plan's placement is tilted, the release's level
+    np.testing.assert_allclose(release.landing, levelled(plan.object_place), atol=1e-12)
     np.testing.assert_allclose(landed[:3, 3], plan.object_place[:3, 3], atol=2e-4)
-    np.testing.assert_allclose(landed[:3, :3], plan.object_place[:3, :3], atol=2e-3)
+    np.testing.assert_allclose(landed[:3, :3], release.landing[:3, :3], atol=2e-3)
+    assert tilt_from_level(landed[:3, :3]) < 0.1
     np.testing.assert_array_equal(release.adjust.start, motion.transfer.end)
     np.testing.assert_array_equal(release.adjust.end, release.descend.start)
     np.testing.assert_array_equal(release.retract.start, release.descend.end)
     assert [release.descend.straight, release.retract.straight, release.adjust.straight] == [True, True, False]
-    same = plan_release(plan, scene, obs, motion.transfer.end, np.asarray(plan.palm_in_object), cfg, seed=0)
+    as_planned = replace(cfg, motion=replace(cfg.motion, release_level=False))
+    same = plan_release(plan, scene, obs, motion.transfer.end, np.asarray(plan.palm_in_object), as_planned, seed=0)
     assert isinstance(same, ReleaseMotion)
     np.testing.assert_array_equal(same.descend.end, plan.q_place)
 
@@ -138,12 +144,13 @@ def test_plan_release_at_the_reach_edge_lands_the_object_nearer_the_base(quickst
             q, d = nxt, d + 0.001
     assert d < 0.5, "the quickstart's placement moved 0.5 m outward is still in reach"
     edge = replace(plan, object_place=moved(place, (d + 0.001) * outward), q_place=q)
-    release = plan_release(edge, scene, obs, motion.transfer.end, held, cfg, seed=0)
+    as_planned = replace(cfg, motion=replace(cfg.motion, release_level=False))
+    release = plan_release(edge, scene, obs, motion.transfer.end, held, as_planned, seed=0)
     assert isinstance(release, ReleaseMotion), release
     assert 0.0 < release.shift <= cfg.motion.release_reach
     landed = robot_fk(cfg, release.descend.end) @ invert_transform(held)
     np.testing.assert_allclose(landed, moved(edge.object_place, -release.shift * outward), atol=2e-4)
-    strict = replace(cfg, motion=replace(cfg.motion, release_reach=0.0))
+    strict = replace(cfg, motion=replace(cfg.motion, release_reach=0.0, release_level=False))
     failure = plan_release(edge, scene, obs, motion.transfer.end, held, strict, seed=0)
     assert isinstance(failure, MotionFailure) and failure.reason == "no_ik_preplace"
 
@@ -175,6 +182,47 @@ def test_release_landings_keep_the_plans_palm_heading_then_move_toward_the_base(
     for shift, landing in landings[2:]:
         np.testing.assert_allclose(landing[:3, 3], place[:3, 3] + shift * inward, atol=1e-12)
     assert len(list(release_landings(plan, planned, 0.01))) == 3  # no turn in the hand: no turned landings
+
+
+def test_release_landings_stand_a_tilted_placement_level_first() -> None:
+    """A placement tilted 2°: each landing is tried stood level first (the same origin, its z vertical, the least
+    turn), then as planned; with ``level`` off, as planned only; a level placement has no extra landings."""
+    tilted = pose_z(0.3, (0.6, 0.4, 0.75)) @ axis_turn((1.0, 0.0, 0.0), 2.0)
+    planned = np.array([[0.0, 0, 1, 0], [0, 1, 0, 0], [-1, 0, 0, 0.1], [0, 0, 0, 1]])
+    plan = SimpleNamespace(object_place=tilted, palm_in_object=planned)
+    landings = list(release_landings(plan, planned, 0.005))
+    assert [s for s, _ in landings] == pytest.approx([0.0, 0.0, 0.005, 0.005])
+    level, as_planned = landings[0][1], landings[1][1]
+    np.testing.assert_array_equal(as_planned, tilted)
+    assert tilt_from_level(level[:3, :3]) == pytest.approx(0.0, abs=1e-5)
+    np.testing.assert_allclose(level[:3, 3], tilted[:3, 3], atol=1e-12)
+    np.testing.assert_allclose(level[:3, :3], pose_z(0.3, (0.0, 0.0, 0.0))[:3, :3], atol=1e-12)  # the 2° undone
+    assert tilt_from_level(landings[2][1][:3, :3]) == pytest.approx(0.0, abs=1e-5)
+    assert [s for s, _ in release_landings(plan, planned, 0.005, level=False)] == pytest.approx([0.0, 0.005])
+    upright = SimpleNamespace(object_place=pose_z(0.3, (0.6, 0.4, 0.75)), palm_in_object=planned)
+    assert len(list(release_landings(upright, planned, 0.005))) == 2
+
+
+def test_levelled_stands_a_body_on_the_face_nearest_down_by_the_least_turn() -> None:
+    """On its side and tilted 3° about a horizontal axis: its x axis, nearest the vertical, becomes vertical; the
+    turn that does it is 3° (the least), about a horizontal axis; the origin stays."""
+    side = pose_z(0.7, (0.1, -0.2, 0.3)) @ axis_turn((0.0, 1.0, 0.0), 90.0)
+    tipped = axis_turn((np.cos(0.2), np.sin(0.2), 0.0), 3.0) @ side
+    assert tilt_from_level(tipped[:3, :3]) == pytest.approx(3.0, abs=1e-9)
+    out = levelled(tipped)
+    assert tilt_from_level(out[:3, :3]) == pytest.approx(0.0, abs=1e-5)
+    assert abs(out[2, 0]) == pytest.approx(1.0, abs=1e-12)
+    turn = Rotation.from_matrix(out[:3, :3] @ tipped[:3, :3].T).as_rotvec()
+    assert np.degrees(np.linalg.norm(turn)) == pytest.approx(3.0, abs=1e-9)
+    assert turn[2] == pytest.approx(0.0, abs=1e-12)  # about a horizontal axis
+    np.testing.assert_array_equal(out[:3, 3], tipped[:3, 3])
+    np.testing.assert_allclose(levelled(side), side, atol=1e-12)
+
+
+def axis_turn(axis: tuple[float, float, float], deg: float) -> np.ndarray:
+    out = np.eye(4)
+    out[:3, :3] = Rotation.from_rotvec(np.radians(deg) * np.asarray(axis) / np.linalg.norm(axis)).as_matrix()
+    return out
 
 
 def pose_z(yaw: float, xyz: tuple[float, float, float]) -> np.ndarray:

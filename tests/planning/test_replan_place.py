@@ -36,8 +36,8 @@ def test_a_grasp_turned_in_the_hand_gets_an_upright_placement_carried_as_held() 
     turn = np.eye(4)
     turn[:3, :3] = Rotation.from_euler("x", 15.0, degrees=True).as_matrix()
     held = invert_transform(turn) @ plan.palm_in_object  # the object, at the planned palm, lands turned by 15°
-    up = plan.object_place[2, :3]
-    assert landing_tilt(plan.palm_in_object, held, up) == pytest.approx(15.0, abs=0.5)  # the plan's release tilts it
+    tilt = landing_tilt(plan.object_place, plan.palm_in_object, held)  # the plan's release tilts it by about 15°
+    assert tilt == pytest.approx(15.0, abs=cfg.planning.upright_tol_deg + 1.5)
 
     moved = replan_place(request, obs, plan, held, cfg, 3)
     assert moved.feasible, moved.reason

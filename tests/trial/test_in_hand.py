@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from jointpnp_cli.geometry import invert_transform
+from jointpnp_cli.geometry import invert_transform, tilt_from_level
 from jointpnp_cli.trial.in_hand import InHandCheck, landing_error, landing_tilt, nearest_equivalent
 from jointpnp_cli.trial.report import in_hand_line
 
@@ -35,21 +35,23 @@ def test_landing_error_is_the_turn_and_shift_of_the_object_at_the_planned_palm()
     assert m == pytest.approx(float(np.linalg.norm(landed[:3, 3] - place[:3, 3])), abs=1e-9)
 
 
-def test_landing_tilt_is_the_part_of_the_turn_that_tilts_the_up_axis_at_the_place() -> None:
+def test_landing_tilt_is_how_far_from_level_the_release_puts_the_object() -> None:
     planned = pose((0.3, -1.2, 0.5), (0.02, -0.01, 0.09))
-    place = pose((0.0, 0.0, 0.4), (0.6, 0.4, 0.1))  # upright: its up axis (world z in its frame) is its own z
-    up = place[2, :3]
-    for rotvec, tilt in (
-        ((0.0, 0.0, 0.3), 0.0),
-        ((0.05, 0.0, 0.0), math.degrees(0.05)),
-        ((0.0, -0.2, 0.0), math.degrees(0.2)),
-    ):
+    level = pose((0.0, 0.0, 0.4), (0.6, 0.4, 0.1))  # a level landing: its z is world z
+    tilted = level @ pose((math.radians(2.0), 0.0, 0.0), (0.0, 0.0, 0.0))  # a plan's landing 2° from level
+    for rotvec in ((0.0, 0.0, 0.3), (0.05, 0.0, 0.0), (0.0, -0.2, 0.0), (0.1, 0.1, 0.4)):
         turn = pose(rotvec, (0.0, 0.0, 0.0))  # the object, at the planned palm, lands turned by this in its frame
-        now = invert_transform(turn) @ planned  # so that place · planned · now⁻¹ = place · turn
-        landed = place @ planned @ invert_transform(now)
-        assert landing_tilt(planned, now, up) == pytest.approx(tilt, abs=1e-6)
-        assert math.degrees(math.acos(np.clip(landed[2, 2], -1, 1))) == pytest.approx(tilt, abs=1e-6)
-        assert landing_error(planned, now)[0] == pytest.approx(math.degrees(np.linalg.norm(rotvec)), abs=1e-6)
+        now = invert_transform(turn) @ planned  # so that landing · planned · now⁻¹ = landing · turn
+        for landing in (level, tilted):
+            landed = landing @ planned @ invert_transform(now)
+            assert landing_tilt(landing, planned, now) == pytest.approx(tilt_from_level(landed[:3, :3]), abs=1e-9)
+        # turned about its own z only, a level landing stays level and a tilted one as tilted
+        if rotvec[:2] == (0.0, 0.0):
+            assert landing_tilt(level, planned, now) == pytest.approx(0.0, abs=1e-6)
+            assert landing_tilt(tilted, planned, now) == pytest.approx(2.0, abs=1e-6)
+        else:
+            z = turn[:3, 2]
+            assert landing_tilt(level, planned, now) == pytest.approx(math.degrees(math.acos(z[2])), abs=1e-6)
 
 
 def test_an_in_hand_check_writes_json_without_nans_and_reads_in_words() -> None:

@@ -31,6 +31,7 @@ class MotionConfig:
     place_touch: float = 0.005  # m: near the place pose its table may be penetrated by ``margin`` plus this
     release_reach: float = 0.05  # m: a re-planned release (motion.pick_place.plan_release) may land the object up to
     # this nearer the robot's base where the corrected palm is out of reach (placements at the reach's edge)
+    release_level: bool = True  # a re-planned release first tries each landing stood level (issue 14: plans tilt ≤ 3°)
     seed: int = 0  # OMPL's RNG seed is seed + the trial seed
 
 
@@ -51,8 +52,9 @@ class ExecutionConfig:
     velocity_gain: float = 1.0
     touchdown: float = 0.03  # m: after the descent, keep descending until the object touches its support, at most this
     touchdown_speed: float = 0.02  # m/s
+    touchdown_load: float = 1.0  # × the object's weight its support carries before the squeeze is relaxed
     close_s: float = 1.2  # s to close the fingers
-    relax_s: float = 0.3  # s with the squeeze released (fingers held lightly) before opening
+    relax_s: float = 0.3  # s over which the squeeze is let go (fingers then held lightly) before opening
     open_s: float = 1.2  # s to open them
     settle_s: float = 1.0  # s after release before the placement is judged
     hold_s: float = 0.3  # s still after the lift
@@ -80,10 +82,13 @@ class PipelineConfig:
 
     motion_retries: int = 3  # feasible plans tried (best first) when motion planning fails for one
     # after the transfer, sense the carried object (trial/in_hand.py) and re-plan the release when it would land more
-    # than in_hand_tol_deg or in_hand_tol_m off the plan's placement
+    # than in_hand_tol_deg or in_hand_tol_m off the plan's placement …
     in_hand_check: bool = True
     in_hand_tol_deg: float = 3.0
     in_hand_tol_m: float = 0.005
+    # … or tilt it more than this from level (a placement planned tilted within planning.upright_tol_deg drops onto its
+    # face when let go)
+    in_hand_tilt_tol_deg: float = 0.5
     in_hand_replace: bool = True  # a release that cannot land the object as planned: plan the placement again
     in_hand_checks: int = 2  # at most: the first after the transfer, each next at the pre-place a re-plan moved to
     pictures: str = "all"  # all | final | none: a trial's PNGs (scene, grasp, place, final; each ≈ 0.2 s to render)
