@@ -141,12 +141,13 @@ def plan_release(plan: Any, scene: Any, obs: Any, q_now: JointVector, palm_in_ob
     a free ``adjust`` motion from ``q_now`` (the transfer's end) to the new pre-place, the object attached as sensed.
     Same perceived world and relaxations as :func:`plan_pick_place`.
 
-    Each landing is tried stood level first (``motion.release_level``: the plan may tilt the object by up to
+    The landings stood level are tried first (``motion.release_level``: the plan may tilt the object by up to
     ``planning.upright_tol_deg`` plus the solver's tolerance, and an object let go tilted drops onto its face), then
-    as planned. A placement at the reach's edge may put the corrected palm out of reach (the plan's own palm just
-    within it), and a corrected palm turned about the vertical may hit a neighbour with the open hand: then other
-    landings of the object are tried (:func:`release_landings`, up to ``motion.release_reach`` nearer the base); the
-    first with IK, descent and retract is taken (the last one's failure else); the release's ``landing`` says which."""
+    those as planned. A placement at the reach's edge may put the corrected palm out of reach (the plan's own palm
+    just within it), and a corrected palm turned about the vertical may hit a neighbour with the open hand: then
+    other landings of the object are tried (:func:`release_landings`, up to ``motion.release_reach`` nearer the
+    base); the first with IK, descent and retract is taken (the last one's failure else); the release's ``landing``
+    says which."""
     mcfg, stages = cfg.motion if isinstance(cfg, Config) else cfg, _Stages()
     with _checker(plan, scene, obs, cfg, stages) as ch:
         try:
@@ -169,8 +170,10 @@ def release_landings(plan: Any, palm_in_object: np.ndarray, reach: float,
     """``(shift, object pose)`` of the landings :func:`plan_release` tries, in order: the plan's ``object_place``,
     then the same turned about the vertical so that the palm keeps the plan's heading (a grasp turned in the hand
     about the vertical; the hand then clears the neighbours as planned), each moved toward the robot's base (the
-    world origin) by ``RELEASE_REACH_STEP`` at a time up to ``reach`` m; with ``level``, each pose first stood level
-    (:func:`~jointpnp_cli.geometry.levelled`) where it is tilted by more than ``LEVEL_MIN_DEG``."""
+    world origin) by ``RELEASE_REACH_STEP`` at a time up to ``reach`` m. With ``level``, where the plan's placement
+    is tilted by more than ``LEVEL_MIN_DEG``, all of these stood level (:func:`~jointpnp_cli.geometry.levelled`)
+    come first: plans at the reach's edge use the tilt to reach further, and stood level there the palm is out of
+    reach until the object lands 5–15 mm nearer the base (`unreachable_target_020`, `_049`)."""
     place = np.asarray(plan.object_place, dtype=float)
     inward = -place[:3, 3] * np.array([1.0, 1.0, 0.0])
     inward /= max(float(np.linalg.norm(inward)), 1e-9)
@@ -181,12 +184,12 @@ def release_landings(plan: Any, palm_in_object: np.ndarray, reach: float,
     turned[:3, :3] = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ place[:3, :3]
     planned = (place, turned) if abs(yaw) > np.radians(1.0) else (place,)
     tilted = level and tilt_from_level(place[:3, :3]) > LEVEL_MIN_DEG
-    poses = [option for pose in planned for option in ((levelled(pose), pose) if tilted else (pose,))]
-    for shift in np.arange(0.0, reach + 1e-9, RELEASE_REACH_STEP):
-        for pose in poses:
-            landing = pose.copy()
-            landing[:3, 3] += shift * inward
-            yield float(shift), landing
+    for poses in ([levelled(p) for p in planned], planned) if tilted else (planned,):
+        for shift in np.arange(0.0, reach + 1e-9, RELEASE_REACH_STEP):
+            for pose in poses:
+                landing = pose.copy()
+                landing[:3, 3] += shift * inward
+                yield float(shift), landing
 
 
 def _release_end(mp: MotionPlanner, stages: _Stages, plan: Any, scene: Any, obs: Any, palm_in_object: np.ndarray,

@@ -349,7 +349,7 @@ def test_the_squeeze_is_let_go_once_the_table_carries_the_box(kin: ArmKinematics
     for load, quiet in ((1.0, True), (0.0, False)):
         support: list[float] = []
 
-        def hook(info: StepInfo) -> None:
+        def hook(info: StepInfo, support: list[float] = support) -> None:
             if info.phase == "relax" and not support:
                 body = info.world.body_ids["pick"]
                 contacts = info.world.client.getContactPoints(bodyA=body)

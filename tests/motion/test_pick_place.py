@@ -185,19 +185,21 @@ def test_release_landings_keep_the_plans_palm_heading_then_move_toward_the_base(
 
 
 def test_release_landings_stand_a_tilted_placement_level_first() -> None:
-    """A placement tilted 2°: each landing is tried stood level first (the same origin, its z vertical, the least
-    turn), then as planned; with ``level`` off, as planned only; a level placement has no extra landings."""
+    """A placement tilted 2°: the landings are tried stood level first (the same origin, its z vertical, the least
+    turn) at every shift toward the base, then as planned; with ``level`` off, as planned only; a level placement
+    has no extra landings."""
     tilted = pose_z(0.3, (0.6, 0.4, 0.75)) @ axis_turn((1.0, 0.0, 0.0), 2.0)
     planned = np.array([[0.0, 0, 1, 0], [0, 1, 0, 0], [-1, 0, 0, 0.1], [0, 0, 0, 1]])
     plan = SimpleNamespace(object_place=tilted, palm_in_object=planned)
     landings = list(release_landings(plan, planned, 0.005))
-    assert [s for s, _ in landings] == pytest.approx([0.0, 0.0, 0.005, 0.005])
-    level, as_planned = landings[0][1], landings[1][1]
+    assert [s for s, _ in landings] == pytest.approx([0.0, 0.005, 0.0, 0.005])
+    level, as_planned = landings[0][1], landings[2][1]
     np.testing.assert_array_equal(as_planned, tilted)
     assert tilt_from_level(level[:3, :3]) == pytest.approx(0.0, abs=1e-5)
     np.testing.assert_allclose(level[:3, 3], tilted[:3, 3], atol=1e-12)
     np.testing.assert_allclose(level[:3, :3], pose_z(0.3, (0.0, 0.0, 0.0))[:3, :3], atol=1e-12)  # the 2° undone
-    assert tilt_from_level(landings[2][1][:3, :3]) == pytest.approx(0.0, abs=1e-5)
+    assert tilt_from_level(landings[1][1][:3, :3]) == pytest.approx(0.0, abs=1e-5)
+    assert tilt_from_level(landings[3][1][:3, :3]) == pytest.approx(2.0, abs=1e-9)
     assert [s for s, _ in release_landings(plan, planned, 0.005, level=False)] == pytest.approx([0.0, 0.005])
     upright = SimpleNamespace(object_place=pose_z(0.3, (0.6, 0.4, 0.75)), palm_in_object=planned)
     assert len(list(release_landings(upright, planned, 0.005))) == 2
