@@ -241,20 +241,25 @@ class _Runner:
         self.begin("touchdown")
         load = self.ex.touchdown_load * self.weight()
         if self.support_force() < load or not self.supported():
-            self._lower(descend, self.ex.touchdown, lambda: self.supported() and self.support_force() >= load)
+            every = 1 if load > 0 else GUARD_EVERY  # a load builds within a step or two (10 N in 4 at 0.02 m/s)
+            self._lower(descend, self.ex.touchdown, lambda: self.supported() and self.support_force() >= load, every)
         self.command(self.world.arm_q(), np.zeros(self.world.robot_spec.n_arm))
         self.end()
 
-    def relax(self, seconds: float) -> None:
-        """Phase ``relax``: the squeeze let go over ``seconds`` (the hand's force from ``close_force`` down to
-        ``relax_force``, geometrically, the fingers held where they are), the arm still."""
+    def relax(self, ramp_s: float, hold_s: float) -> None:
+        """Phase ``relax``, the arm still: the squeeze let go over ``ramp_s`` (the hand's force from ``close_force``
+        down to ``relax_force``, geometrically, the fingers held where they are; 0: at once), then ``hold_s``."""
+        n = round(ramp_s / self.dt)
+        angles = self.hand.relax(0.0 if n else 1.0)
         self.begin("relax")
         self.command(self.q_cmd, np.zeros_like(self.q_cmd))
-        n = max(1, round(seconds / self.dt))
-        angles = self.hand.relax(0.0)
-        for k in range(1, n + 1):
-            self.hand.relax(k / n, angles)
+        stopped = bool(self.stop_reason)
+        for k in range(n + round(hold_s / self.dt)):
+            if k < n:
+                self.hand.relax((k + 1) / n, angles)
             self.step()
+            if self.stop_reason and not stopped:
+                break
         self.end()
 
     def unload(self, descend: Segment) -> None:
@@ -284,9 +289,9 @@ class _Runner:
         """Total normal force (N) on the carried object from bodies other than the robot."""
         return float(sum(c[9] for c in self.client.getContactPoints(bodyA=self.body) if c[2] != self.robot))
 
-    def _lower(self, descend: Segment, distance: float, until: Callable[[], bool]) -> None:
+    def _lower(self, descend: Segment, distance: float, until: Callable[[], bool], every: int) -> None:
         """Move on down the descent's last joint-space direction by up to ``distance`` m of palm travel, checking
-        ``until`` every step."""
+        ``until`` every ``every`` steps."""
         length = descend.length_m or 0.0
         if len(descend.q) < 2 or length <= 0 or distance <= 0:
             return
@@ -296,7 +301,7 @@ class _Runner:
         for k in range(1, n + 1):
             self.command(q0 + step * distance * k / n, step * self.ex.touchdown_speed)
             self.step()
-            if until():
+            if k % every == 0 and until():
                 break
 
     def supported(self) -> bool:
@@ -410,7 +415,7 @@ def _run_phases(run: _Runner, motion: PickPlaceMotion, adjust: Adjust | None = N
 def _release(run: _Runner, descend: Segment, retract: Segment) -> bool:
     """From touchdown: relax the squeeze, stop pressing, open the fingers gently, retract; False when blocked."""
     ex, hand = run.ex, run.hand
-    run.relax(ex.relax_s)
+    run.relax(ex.relax_ramp_s, ex.relax_s)
     run.unload(descend)
     run.grip = None
     run.still("ease", hand.ease_open())

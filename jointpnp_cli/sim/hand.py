@@ -148,7 +148,8 @@ class HandController:
         (0.14 m/s in the first step, `unreachable_target_011`); execution ramps ``fraction`` from 0 to 1."""
         s = self.settings
         held = self._angles(self.proximal_joints) if angles is None else angles
-        force = s.close_force * (s.relax_force / s.close_force) ** float(np.clip(fraction, 0.0, 1.0))
+        ramp = float(np.clip(fraction, 0.0, 1.0))
+        force = s.relax_force if ramp == 1.0 else s.close_force * (s.relax_force / s.close_force) ** ramp
         for j, angle in zip(self.proximal_joints, held, strict=True):
             self.client.setJointMotorControl2(self.body, j, pybullet.POSITION_CONTROL, targetPosition=angle,
                                               force=force)  # fmt: skip

@@ -12,8 +12,9 @@ released tilted falls over or is let go loudly. After the transfer, :func:`in_ha
    simulator's object); of the object frames equivalent under the half turns of its box, the one nearest the guess
    is its pose now (a box turned by a half turn fits its cloud as well); that gives the palm's pose in it;
 3. computes where the planned release would put it (the plan's palm at place with the sensed grasp) and, when that
-   is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place`` or tilted more
-   than ``in_hand_tilt_tol_deg`` from level, plans a release that puts it there, stood level where it can
+   is more than ``pipeline.in_hand_tol_deg`` or ``in_hand_tol_m`` from the plan's ``object_place`` (or, with
+   ``motion.release_level``, tilted more than ``in_hand_tilt_tol_deg`` from level), plans a release that puts it
+   there (with ``motion.release_level``: stood level where it can)
    (:func:`~jointpnp_cli.motion.pick_place.plan_release`); where none of that release's landings can be reached or
    released and the landing is off by more than the turn or shift (``pipeline.in_hand_replace``; not on a stack),
    the placement is planned again for the grasp as sensed (:func:`~jointpnp_cli.planning.plan.replan_place`: the
@@ -150,7 +151,7 @@ def in_hand_adjuster(world: World, obs: Observation, plan: PickPlacePlan, reques
         palm_in_object = invert_transform(object_now) @ palm_now.matrix()
         error = (*landing_error(expected[-1], palm_in_object), landing_tilt(landings[-1], expected[-1], palm_in_object))
         off = error[0] > pipe.in_hand_tol_deg or error[1] > pipe.in_hand_tol_m
-        if not off and error[2] <= pipe.in_hand_tilt_tol_deg:
+        if not off and (error[2] <= pipe.in_hand_tilt_tol_deg or not cfg.motion.release_level):
             done(reg.fitness, len(fresh), error, "within_tolerance")
             return None
         release, replaced = release_for(palm_in_object, q_now, off)

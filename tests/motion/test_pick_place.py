@@ -95,9 +95,9 @@ def test_plan_pick_place_without_a_solution_is_a_typed_failure(quickstart) -> No
 def test_plan_release_puts_an_object_turned_in_the_hand_where_the_plan_put_it(quickstart, tried) -> None:
     """The release re-planned for the box sensed turned 8° about the palm's x axis and 4 mm lower in the hand: the
     palm at the end of the new descent holds it at the plan's ``object_place``; ``adjust`` starts where the transfer
-    ended and joins the descent, the retract starts at the new place; the box lands level (the plan's placement
-    tilts it within the solver's tolerance). Without levelling, for the grasp as planned, the place configuration is
-    the plan's own."""
+    ended and joins the descent, the retract starts at the new place; with ``motion.release_level`` the box lands
+    level (the plan's placement tilts it within the solver's tolerance). For the grasp as planned, without
+    levelling (the default), the place configuration is the plan's own."""
     scene, cfg, _, obs = quickstart
     _, plan, motion = first_motion(tried)
     kin = arm_kinematics(robot_spec(cfg.robot))
@@ -105,7 +105,8 @@ def test_plan_release_puts_an_object_turned_in_the_hand_where_the_plan_put_it(qu
     slip = np.array([[1.0, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])  # about the palm's x, in its frame
     slip[:3, 3] = [0.0, 0.0, -0.004]
     turned = np.asarray(plan.palm_in_object) @ slip  # the palm's pose in the object frame, as sensed
-    release = plan_release(plan, scene, obs, motion.transfer.end, turned, cfg, seed=0)
+    level = replace(cfg, motion=replace(cfg.motion, release_level=True))
+    release = plan_release(plan, scene, obs, motion.transfer.end, turned, level, seed=0)
     assert isinstance(release, ReleaseMotion), release
     palm = kin.fk(torch.as_tensor(release.descend.end)).numpy()
     landed = palm @ invert_transform(turned)
@@ -118,8 +119,7 @@ def test_plan_release_puts_an_object_turned_in_the_hand_where_the_plan_put_it(qu
     np.testing.assert_array_equal(release.adjust.end, release.descend.start)
     np.testing.assert_array_equal(release.retract.start, release.descend.end)
     assert [release.descend.straight, release.retract.straight, release.adjust.straight] == [True, True, False]
-    as_planned = replace(cfg, motion=replace(cfg.motion, release_level=False))
-    same = plan_release(plan, scene, obs, motion.transfer.end, np.asarray(plan.palm_in_object), as_planned, seed=0)
+    same = plan_release(plan, scene, obs, motion.transfer.end, np.asarray(plan.palm_in_object), cfg, seed=0)
     assert isinstance(same, ReleaseMotion)
     np.testing.assert_array_equal(same.descend.end, plan.q_place)
 
@@ -144,13 +144,12 @@ def test_plan_release_at_the_reach_edge_lands_the_object_nearer_the_base(quickst
             q, d = nxt, d + 0.001
     assert d < 0.5, "the quickstart's placement moved 0.5 m outward is still in reach"
     edge = replace(plan, object_place=moved(place, (d + 0.001) * outward), q_place=q)
-    as_planned = replace(cfg, motion=replace(cfg.motion, release_level=False))
-    release = plan_release(edge, scene, obs, motion.transfer.end, held, as_planned, seed=0)
+    release = plan_release(edge, scene, obs, motion.transfer.end, held, cfg, seed=0)
     assert isinstance(release, ReleaseMotion), release
     assert 0.0 < release.shift <= cfg.motion.release_reach
     landed = robot_fk(cfg, release.descend.end) @ invert_transform(held)
     np.testing.assert_allclose(landed, moved(edge.object_place, -release.shift * outward), atol=2e-4)
-    strict = replace(cfg, motion=replace(cfg.motion, release_reach=0.0, release_level=False))
+    strict = replace(cfg, motion=replace(cfg.motion, release_reach=0.0))
     failure = plan_release(edge, scene, obs, motion.transfer.end, held, strict, seed=0)
     assert isinstance(failure, MotionFailure) and failure.reason == "no_ik_preplace"
 

@@ -31,7 +31,11 @@ class MotionConfig:
     place_touch: float = 0.005  # m: near the place pose its table may be penetrated by ``margin`` plus this
     release_reach: float = 0.05  # m: a re-planned release (motion.pick_place.plan_release) may land the object up to
     # this nearer the robot's base where the corrected palm is out of reach (placements at the reach's edge)
-    release_level: bool = True  # a re-planned release first tries each landing stood level (issue 14: plans tilt ≤ 3°)
+    # the in-hand check also re-plans a release that would land the object tilted more than
+    # pipeline.in_hand_tilt_tol_deg from level, and a re-planned release tries its landings stood level first (plans
+    # tilt ≤ 3°); off: in the default run at 5753507 (docs/benchmark/release/5753507/) it gave joint 4 more quiet
+    # releases of 93 on unreachable_target and lost 3 placements (the fingers opening into a neighbour, 2 of them)
+    release_level: bool = False
     seed: int = 0  # OMPL's RNG seed is seed + the trial seed
 
 
@@ -52,9 +56,10 @@ class ExecutionConfig:
     velocity_gain: float = 1.0
     touchdown: float = 0.03  # m: after the descent, keep descending until the object touches its support, at most this
     touchdown_speed: float = 0.02  # m/s
-    touchdown_load: float = 1.0  # × the object's weight its support carries before the squeeze is relaxed
+    touchdown_load: float = 0.0  # × the object's weight its support carries before the squeeze is relaxed (0: touching)
     close_s: float = 1.2  # s to close the fingers
-    relax_s: float = 0.3  # s over which the squeeze is let go (fingers then held lightly) before opening
+    relax_ramp_s: float = 0.0  # s over which the squeeze is let go (geometrically; 0: in one step) …
+    relax_s: float = 0.3  # … then s with the fingers held lightly before opening
     open_s: float = 1.2  # s to open them
     settle_s: float = 1.0  # s after release before the placement is judged
     hold_s: float = 0.3  # s still after the lift
@@ -86,8 +91,8 @@ class PipelineConfig:
     in_hand_check: bool = True
     in_hand_tol_deg: float = 3.0
     in_hand_tol_m: float = 0.005
-    # … or tilt it more than this from level (a placement planned tilted within planning.upright_tol_deg drops onto its
-    # face when let go)
+    # … or, with motion.release_level, tilt it more than this from level (a placement planned tilted within
+    # planning.upright_tol_deg drops onto its face when let go)
     in_hand_tilt_tol_deg: float = 0.5
     in_hand_replace: bool = True  # a release that cannot land the object as planned: plan the placement again
     in_hand_checks: int = 2  # at most: the first after the transfer, each next at the pre-place a re-plan moved to
