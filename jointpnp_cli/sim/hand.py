@@ -145,7 +145,8 @@ class HandController:
         from ``close_force`` down to ``relax_force`` (geometrically): the squeeze goes, the fingers stay. The first
         half of a gentle release — opening straight from a 2 N·m squeeze lets the contacts' stored penetration
         push the object (measured: flung at 1 m/s, then fallen over), and so does a squeeze dropped in one step
-        (0.14 m/s in the first step, `unreachable_target_011`); execution ramps ``fraction`` from 0 to 1."""
+        (0.14 m/s in the first step, `unreachable_target_011`); with ``execution.relax_ramp_s`` the execution ramps
+        ``fraction`` from 0 to 1 (by default it relaxes at once)."""
         s = self.settings
         held = self._angles(self.proximal_joints) if angles is None else angles
         ramp = float(np.clip(fraction, 0.0, 1.0))
