@@ -104,7 +104,10 @@ def scripted_motion(
     back = place.copy()
     back[:3, 3] -= OFFSET * place[:3, 0]
     retract = straight("retract", kin, descend.end, place, back)
-    return PickPlaceMotion(0.0, to_pre, approach, lift, transfer, descend, retract)
+    box = np.eye(4)
+    box[:3, 3] = [*PICK_XY, BOX_HALF[2]]  # standing, unturned
+    return PickPlaceMotion(0.0, to_pre, approach, lift, transfer, descend, retract,
+                           palm_in_object=np.linalg.inv(box) @ grasp)  # fmt: skip
 
 
 @dataclass

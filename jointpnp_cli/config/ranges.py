@@ -177,7 +177,7 @@ RANGES: dict[str, Range] = {
     "execution.straight_speed": _pos("m/s"),
     "execution.arm_force_scale": _pos(), "execution.position_gain": _pos(), "execution.velocity_gain": _nonneg(),
     "execution.touchdown": _nonneg(M), "execution.touchdown_speed": _pos("m/s"),
-    "execution.touchdown_load": _nonneg(), "execution.close_s": _pos(S),
+    "execution.touchdown_load": _nonneg(), "execution.level_rate_deg_s": _nonneg(), "execution.close_s": _pos(S),
     "execution.relax_ramp_s": _nonneg(S), "execution.relax_s": _nonneg(S), "execution.open_s": _pos(S),
     "execution.settle_s": _nonneg(S),
     "execution.hold_s": _nonneg(S), "execution.check_every": COUNT, "execution.lost_slip": _pos(M),

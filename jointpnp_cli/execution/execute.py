@@ -2,7 +2,8 @@
 
 :func:`execute` runs a :class:`~jointpnp_cli.motion.trajectory.PickPlaceMotion` in a :class:`World` whose arm is
 at the motion's start (home): preshape → ``to_pregrasp`` → ``approach`` → ``close`` → ``lift`` → ``hold`` →
-``transfer`` [→ ``adjust``] → ``descend`` → ``open`` → ``retract`` [→ ``to_home``] → ``settle``. The object is held
+``transfer`` [→ ``adjust``] → ``descend`` → ``touchdown`` [→ ``level``: :mod:`~jointpnp_cli.execution.level`] →
+``relax`` → ``unload`` → ``ease`` → ``open`` → ``retract`` [→ ``to_home``] → ``settle``. The object is held
 by friction alone (never a constraint between hand and object); the hand is actuated by :class:`HandController`
 (setting V4).
 
@@ -22,6 +23,7 @@ from contextlib import contextmanager
 import numpy as np
 
 from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.execution.level import backed_off, level
 from jointpnp_cli.execution.record import Execution
 from jointpnp_cli.execution.runner import Runner, StepHook, StepInfo
 from jointpnp_cli.geometry import Pose
@@ -41,6 +43,7 @@ PHASES = (
     "adjust",
     "descend",
     "touchdown",
+    "level",
     "relax",
     "unload",
     "ease",
@@ -52,6 +55,7 @@ PHASES = (
 # after the transfer: (the arm's commanded q, the palm's pose at the end of the close, the palm's pose now) → a
 # release re-planned for the object's sensed pose in the hand, or None to keep the motion's own (or the last one's)
 Adjust = Callable[[np.ndarray, Pose, Pose], ReleaseMotion | None]
+BACK_OFF = 0.03  # m the retract backs straight away from the hand's place after a level turn
 MAX_ADJUSTS = 5  # times ``adjust`` is asked at most (after the transfer, then after each re-planned release's move)
 
 
@@ -126,12 +130,15 @@ def _run_phases(run: Runner, motion: PickPlaceMotion, adjust: Adjust | None = No
     if not run.follow("descend", descend, guarded=True):
         return
     run.touchdown(descend)
-    if _release(run, descend, retract) and motion.to_home is not None:
+    held = motion.palm_in_object if release is None else release.palm_in_object
+    levelled = run.ex.level_rate_deg_s > 0 and held is not None and level(run, descend, run.ex.level_rate_deg_s, held)
+    if _release(run, descend, retract, levelled) and motion.to_home is not None:
         run.follow("to_home", motion.to_home, empty=True)
 
 
-def _release(run: Runner, descend: Segment, retract: Segment) -> bool:
-    """From touchdown: relax the squeeze, stop pressing, open the fingers gently, retract; False when blocked."""
+def _release(run: Runner, descend: Segment, retract: Segment, levelled: bool = False) -> bool:
+    """From touchdown: relax the squeeze, stop pressing, open the fingers gently, retract; False when blocked.
+    After a level turn the retract first backs straight away from where the hand is, then goes to its end."""
     ex, hand = run.ex, run.hand
     run.relax(ex.relax_ramp_s, ex.relax_s)
     run.unload(descend)
@@ -139,4 +146,6 @@ def _release(run: Runner, descend: Segment, retract: Segment) -> bool:
     run.still("ease", hand.ease_open())
     hand.open()
     run.still("open", max(ex.open_s, hand.opening_time()))
-    return run.follow("retract", Segment(retract.name, np.vstack([run.q_cmd, retract.q]), True, retract.length_m))
+    rest = [backed_off(run, BACK_OFF), retract.q[-1]] if levelled else [retract.q]
+    path = np.vstack([run.q_cmd, *rest])
+    return run.follow("retract", Segment(retract.name, path, True, retract.length_m))

@@ -208,7 +208,7 @@ class Runner:
         load = self.ex.touchdown_load * self.weight()
         if self.support_force() < load or not self.supported():
             every = 1 if load > 0 else GUARD_EVERY  # a load builds within a step or two (10 N in 4 at 0.02 m/s)
-            self._lower(descend, self.ex.touchdown, lambda: self.supported() and self.support_force() >= load, every)
+            self.lower(descend, self.ex.touchdown, lambda: self.supported() and self.support_force() >= load, every)
         self.command(self.world.arm_q(), np.zeros(self.world.robot_spec.n_arm))
         self.end()
 
@@ -255,7 +255,7 @@ class Runner:
         """Total normal force (N) on the carried object from bodies other than the robot."""
         return float(sum(c[9] for c in self.client.getContactPoints(bodyA=self.body) if c[2] != self.robot))
 
-    def _lower(self, descend: Segment, distance: float, until: Callable[[], bool], every: int) -> None:
+    def lower(self, descend: Segment, distance: float, until: Callable[[], bool], every: int) -> None:
         """Move on down the descent's last joint-space direction by up to ``distance`` m of palm travel, checking
         ``until`` every ``every`` steps."""
         length = descend.length_m or 0.0

@@ -129,7 +129,8 @@ def plan_pick_place(plan: Any, scene: Any, obs: Any, q_home: JointVector, cfg: C
         except _StageFailure as exc:
             return exc.failure
     stages.times["total"] = stages.elapsed()
-    return PickPlaceMotion(preshape=float(plan.preshape or 0.0), times=dict(stages.times), **segments)
+    return PickPlaceMotion(preshape=float(plan.preshape or 0.0), times=dict(stages.times),
+                           palm_in_object=np.asarray(plan.palm_in_object, dtype=float), **segments)  # fmt: skip
 
 
 def plan_release(plan: Any, scene: Any, obs: Any, q_now: JointVector, palm_in_object: np.ndarray,
@@ -158,7 +159,7 @@ def plan_release(plan: Any, scene: Any, obs: Any, q_now: JointVector, palm_in_ob
             return exc.failure
     return ReleaseMotion(Segment("adjust", adjust), Segment("descend", descend, True, mcfg.preplace_offset),
                          Segment("retract", retract, True, mcfg.retract), dict(stages.times), shift,
-                         landing)  # fmt: skip
+                         landing, np.asarray(palm_in_object, dtype=float))  # fmt: skip
 
 
 RELEASE_REACH_STEP = 0.005  # m: plan_release's landings toward the base

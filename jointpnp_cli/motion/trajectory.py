@@ -41,7 +41,9 @@ class Segment:
 class PickPlaceMotion:
     """home → ``to_pregrasp`` → ``approach`` → close → ``lift`` → ``transfer`` → ``descend`` → open → ``retract``
     [→ ``to_home``: back to home clear of the placed object, between the steps of a sequence]. ``preshape`` (rad)
-    is set before the approach; ``times`` are the motion planner's seconds per segment."""
+    is set before the approach; ``times`` are the motion planner's seconds per segment; ``palm_in_object`` (4, 4):
+    the grasp in the sensed object frame that the descent was planned for (what the release knows of the object's
+    tilt, :mod:`~jointpnp_cli.execution.level`; None: nothing)."""
 
     preshape: float
     to_pregrasp: Segment
@@ -52,6 +54,7 @@ class PickPlaceMotion:
     retract: Segment
     times: dict[str, float] = field(default_factory=dict)
     to_home: Segment | None = None
+    palm_in_object: np.ndarray | None = None
 
     def segments(self) -> tuple[Segment, ...]:
         tail = () if self.to_home is None else (self.to_home,)
@@ -64,7 +67,8 @@ class ReleaseMotion:
     (:func:`~jointpnp_cli.motion.pick_place.plan_release`): ``adjust`` from where the transfer ended to the new
     pre-place, then ``descend`` and ``retract``, in place of the motion's own; ``times`` per segment (s);
     ``shift`` (m): how much nearer the robot's base than the plan's placement it lands the object; ``landing``: the
-    object pose (4, 4, world) it lands the object at (None: the plan's ``object_place``)."""
+    object pose (4, 4, world) it lands the object at (None: the plan's ``object_place``); ``palm_in_object``: the
+    grasp as sensed that it was planned for."""
 
     adjust: Segment
     descend: Segment
@@ -72,3 +76,4 @@ class ReleaseMotion:
     times: dict[str, float] = field(default_factory=dict)
     shift: float = 0.0
     landing: np.ndarray | None = None
+    palm_in_object: np.ndarray | None = None

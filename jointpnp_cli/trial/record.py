@@ -63,6 +63,7 @@ class FailureStage(StrEnum):
     ADJUST = "adjust"
     DESCEND = "descend"
     TOUCHDOWN = "touchdown"
+    LEVEL = "level"
     RELAX = "relax"
     UNLOAD = "unload"
     EASE = "ease"
