@@ -28,6 +28,7 @@ from jointpnp_cli.execution.record import Execution
 from jointpnp_cli.execution.runner import Runner, StepHook, StepInfo
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.motion.trajectory import PickPlaceMotion, ReleaseMotion, Segment
+from jointpnp_cli.robot.kinematics import arm_kinematics
 from jointpnp_cli.sim.hand import HandController
 from jointpnp_cli.sim.world import World
 
@@ -146,6 +147,7 @@ def _release(run: Runner, descend: Segment, retract: Segment, levelled: bool = F
     run.still("ease", hand.ease_open())
     hand.open()
     run.still("open", max(ex.open_s, hand.opening_time()))
-    rest = [backed_off(run, BACK_OFF), retract.q[-1]] if levelled else [retract.q]
+    back = backed_off(arm_kinematics(run.world.robot_spec), run.q_cmd, BACK_OFF) if levelled else None
+    rest = [retract.q] if back is None else [back, retract.q[-1]]
     path = np.vstack([run.q_cmd, *rest])
     return run.follow("retract", Segment(retract.name, path, True, retract.length_m))

@@ -126,12 +126,11 @@ def _palm(kin: ArmKinematics, q: np.ndarray) -> np.ndarray:
     return kin.fk(torch.as_tensor(q, dtype=torch.float64)).numpy()
 
 
-def backed_off(run: Runner, distance: float, step: float = 0.002) -> np.ndarray:
-    """Joint angles (7,) that move the palm ``distance`` m back along its own −x (its approach reversed) from the
-    commanded ``q``, orientation kept: after a level turn the planned retract's first waypoints are where the hand
-    was before it turned, and going back to them would drag the object the fingers have just let go of."""
-    kin = arm_kinematics(run.world.robot_spec)
-    q = run.q_cmd.copy()
+def backed_off(kin: ArmKinematics, q: np.ndarray, distance: float, step: float = 0.002) -> np.ndarray:
+    """Joint angles (n_arm,) that move the palm ``distance`` m back along its own −x (its approach reversed, as the
+    planned retract does) from ``q``, its orientation kept: after a level turn the planned retract's first waypoints
+    are where the hand was before it turned, and going back to them would drag the object just let go of."""
+    q = np.asarray(q, dtype=float).copy()
     for _ in range(max(1, math.ceil(distance / step))):
         pose, jac = kin.fk_and_jacobian(torch.as_tensor(q, dtype=torch.float64))
         q = q + _joint_rates(jac.numpy(), np.concatenate([-pose[:3, 0].numpy() * step, np.zeros(3)]))

@@ -7,11 +7,12 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from execution_scripted import BOX_HALF, BOX_TOP, PLACE_XY, executed, palm_down, scripted_motion
+import torch
+from execution_scripted import BOX_HALF, BOX_TOP, PLACE_XY, executed, ik_path, palm_down, scripted_motion
 from scipy.spatial.transform import Rotation
 
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.execution.level import FLAT_SPREAD, sensed_centre, tilt_axis
+from jointpnp_cli.execution.level import FLAT_SPREAD, backed_off, sensed_centre, tilt_axis
 from jointpnp_cli.robot.kinematics import ArmKinematics
 
 CENTRE = np.array([0.0, 0.0, 0.09])  # the object's centre as sensed, above its footprint's centre
@@ -65,6 +66,17 @@ def test_a_footprint_resting_flat_is_not_turned() -> None:
     assert FLAT_SPREAD < 0.02 and tilt_axis(square, np.full(4, 2.0), CENTRE) is None
     assert tilt_axis(square, np.array([4.0, 4.0, 0.01, 0.01]), CENTRE) is not None
     assert tilt_axis(np.zeros((0, 3)), np.zeros(0), CENTRE) is None
+
+
+def test_backing_off_moves_the_palm_straight_back_along_its_approach(kin: ArmKinematics) -> None:
+    """3 cm back along palm −x from a palm-down pose over the place table: straight up by 3 cm (± 0.5 mm), the
+    palm's orientation kept within 0.1°."""
+    q0 = ik_path(kin, palm_down(PLACE_XY, 0.2)[None], np.asarray(Config().robot.home, dtype=float), np.pi)[0]
+    before = kin.fk(torch.as_tensor(q0)).numpy()
+    after = kin.fk(torch.as_tensor(backed_off(kin, q0, 0.03))).numpy()
+    np.testing.assert_allclose(after[:3, 3] - before[:3, 3], -0.03 * before[:3, 0], atol=5e-4)
+    turn = np.degrees(np.arccos(np.clip((np.trace(before[:3, :3].T @ after[:3, :3]) - 1) / 2, -1, 1)))
+    assert turn < 0.1 and after[2, 3] > before[2, 3] + 0.029
 
 
 @pytest.mark.sim
