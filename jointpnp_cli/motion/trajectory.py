@@ -42,8 +42,8 @@ class PickPlaceMotion:
     """home → ``to_pregrasp`` → ``approach`` → close → ``lift`` → ``transfer`` → ``descend`` → open → ``retract``
     [→ ``to_home``: back to home clear of the placed object, between the steps of a sequence]. ``preshape`` (rad)
     is set before the approach; ``times`` are the motion planner's seconds per segment; ``palm_in_object`` (4, 4):
-    the grasp in the sensed object frame that the descent was planned for (what the release knows of the object's
-    tilt, :mod:`~jointpnp_cli.execution.level`; None: nothing)."""
+    the grasp in the sensed object frame that the descent was planned for (where the release's level turn finds the
+    object's centre, :mod:`~jointpnp_cli.execution.level`; None: unknown)."""
 
     preshape: float
     to_pregrasp: Segment

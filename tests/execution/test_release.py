@@ -76,9 +76,10 @@ def test_the_squeeze_is_let_go_once_the_table_carries_the_box(kin: ArmKinematics
     (``execution.relax_ramp_s``), no level turn: the touchdown goes on until the table carries the box's weight
     (``execution.touchdown_load`` 1) and the release is quiet. Let go at first contact (load 0, the default) the box
     still hangs in the fingers when the squeeze goes, and it is not (measured: 0.087 m/s, in the retract); with the
-    level turn (the default) it is quiet at load 0 too: the turn first goes on down to where the table pushes back."""
+    level turn (``execution.level_rate_deg_s`` 6) it is quiet at load 0 too: the turn first goes on down to where
+    the table pushes back."""
     motion = scripted_motion(kin, cfg, palm_down(PLACE_XY, BOX_TOP + 0.004), gap=0.0)
-    for load, rate, quiet in ((1.0, 0.0, True), (0.0, 0.0, False), (0.0, cfg.execution.level_rate_deg_s, True)):
+    for load, rate, quiet in ((1.0, 0.0, True), (0.0, 0.0, False), (0.0, 6.0, True)):
         support: list[float] = []
 
         def hook(info: StepInfo, support: list[float] = support) -> None:
