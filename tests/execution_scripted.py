@@ -32,8 +32,7 @@ PICK_XY, BOX_TOP, BOX_HALF = (0.45, -0.32), 0.175, (0.045, 0.02, 0.0875)  # the 
 PLACE_XY = (0.62, 0.42)  # the quickstart task's target
 GAP = 0.03  # m of palm above the box's top at the grasp
 LIFT, OFFSET = 0.12, 0.10  # m: lift height; pre-grasp above the grasp and pre-place above the place
-PHASES = [p for p in EXECUTION_PHASES if p not in ("to_home", "adjust", "level")]  # no way back home, no adjusted
-# release, no level turn (off by default)
+PHASES = [p for p in EXECUTION_PHASES if p not in ("to_home", "adjust")]  # no way back home, no adjusted release
 
 
 # ----------------------------------------------------------------------------- scripted motions

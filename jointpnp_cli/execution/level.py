@@ -12,7 +12,9 @@ the carried object (their centre of pressure and their spread: what a wrist forc
 report, read from the simulator's contact points). Which way to turn: toward the object's centre (a stable object
 leans over its footprint), as last sensed in the hand (the motion's ``palm_in_object``: the plan's grasp, or the
 in-hand check's) with the palm's pose from the arm's joints. The turn stops when the contacts spread across the
-footprint (``FLAT_SPREAD``), or after ``LEVEL_MAX_DEG``.
+footprint (``FLAT_SPREAD``), or after ``LEVEL_MAX_DEG``. A turn that ran the whole ``LEVEL_MAX_DEG`` without the
+object coming down flat was the wrong one (the grasp had turned in the hand past the edge it rests on, and lowering
+the centre's side tips it further: `clutter_pack_068`, 13–26° at touchdown) and is turned back as slowly.
 """
 
 from __future__ import annotations
@@ -86,7 +88,8 @@ def level(run: Runner, descend: Segment, rate_deg_s: float, palm_in_object: np.n
     palm about what the object rests on until it rests flat (module docstring), at ``rate_deg_s``, by at most
     ``LEVEL_MAX_DEG``, and not pressing it on with more than ``LEVEL_PRESS`` × its weight; the turn's pivot and
     axis are found again every few steps (while it touches nothing, the last turn goes on, sinking at
-    ``SINK_SPEED``). True when the palm turned (the retract must then first back away from where the hand is:
+    ``SINK_SPEED``). A turn that reached ``LEVEL_MAX_DEG`` still on an edge or a corner is turned back to where it
+    began. True when the palm stays turned (the retract must then first back away from where the hand is:
     :func:`backed_off`)."""
     run.begin("level")
     weight = run.weight()
@@ -96,10 +99,10 @@ def level(run: Runner, descend: Segment, rate_deg_s: float, palm_in_object: np.n
     if run.support_force() <= 0.0:
         run.lower(descend, HOVER, lambda: run.support_force() > 0.0, 1)
     rate, kin = math.radians(rate_deg_s), arm_kinematics(run.world.robot_spec)
-    q = run.q_cmd.copy()
+    start = q = run.q_cmd.copy()
     turn = tilt_axis(*support_contacts(run), sensed_centre(_palm(kin, q), palm_in_object))
-    turned, sink = turn is not None and rate > 0, 0.0
-    for k in range(1, math.ceil(math.radians(LEVEL_MAX_DEG) / rate / run.dt) + 1 if turned else 0):
+    turned, sink, steps = turn is not None and rate > 0, 0.0, math.ceil(math.radians(LEVEL_MAX_DEG) / rate / run.dt)
+    for k in range(1, steps + 1 if turned else 0):
         if turn is None:
             break
         pivot, axis = turn
@@ -117,9 +120,21 @@ def level(run: Runner, descend: Segment, rate_deg_s: float, palm_in_object: np.n
             sink = SINK_SPEED if len(forces) == 0 else 0.0  # lifted off by a fraction of a millimetre: go on, lower
             if len(forces):
                 turn = tilt_axis(points, forces, sensed_centre(_palm(kin, q), palm_in_object))
+    else:
+        if turned and turn is not None:  # the whole turn and still not flat: the wrong way, back to where it began
+            _move(run, q, start, steps)
+            q, turned = start, False
     run.command(q, np.zeros_like(q))
     run.end()
     return turned
+
+
+def _move(run: Runner, q0: np.ndarray, q1: np.ndarray, steps: int) -> None:
+    """From ``q0`` to ``q1`` in joint space over ``steps`` physics steps."""
+    rate = (q1 - q0) / (steps * run.dt)
+    for k in range(1, steps + 1):
+        run.command(q0 + (q1 - q0) * k / steps, rate)
+        run.step()
 
 
 def _palm(kin: ArmKinematics, q: np.ndarray) -> np.ndarray:

@@ -121,11 +121,11 @@ class Runner:
         assert ph is not None
         q = np.array([s[0] for s in self.client.getJointStates(self.robot, self.world.arm_joints)])
         ph.track(np.abs(q - self.q_cmd))
+        ph.pick_peak_speed = max(ph.pick_peak_speed, _finite_or_inf(self.world.object_speed(self.pick)))
         if ph.steps % self.ex.check_every == 0:
             self.world.wake_near_robot()
-            speeds = {n: _finite_or_inf(self.world.object_speed(n)) for n in self.world.body_ids}
-            ph.peak_speed = max(ph.peak_speed, *speeds.values(), 0.0)
-            ph.pick_peak_speed = max(ph.pick_peak_speed, speeds[self.pick])
+            speeds = [_finite_or_inf(self.world.object_speed(n)) for n in self.world.body_ids]
+            ph.peak_speed = max(ph.peak_speed, ph.pick_peak_speed, *speeds)
             if ph.peak_speed > self.ex.explosion_speed and not self.stop_reason:
                 self.stop_reason = "exploded"  # the physics blew up: stop and let the judge say so
         if self.hook is not None and self.step_count % self.hook_every == 0:
@@ -271,11 +271,13 @@ class Runner:
                 break
 
     def supported(self) -> bool:
-        """The carried object rests on something: it touches a body other than the robot within ``SUPPORT_BAND``
-        of its lowest point (a neighbour touched on the side does not hold it up)."""
+        """The carried object rests on something: it touches (contact distance ≤ 0) a body other than the robot
+        within ``SUPPORT_BAND`` of its lowest point (a neighbour touched on the side does not hold it up). Bullet
+        reports contact points up to its contact margin before the bodies touch: stopping at the first of them left
+        `unreachable_target_011` hanging 3 mm above the table, and the relaxed squeeze dropped it (0.23 m/s)."""
         contacts = self.client.getContactPoints(bodyA=self.body)
         low = self.client.getAABB(self.body)[0][2]
-        return any(c[2] != self.robot and c[5][2] <= low + SUPPORT_BAND for c in contacts)
+        return any(c[2] != self.robot and c[5][2] <= low + SUPPORT_BAND and c[8] <= 0.0 for c in contacts)
 
     def _reached(self, q_end: np.ndarray) -> bool:
         if float(np.abs(self.world.arm_q() - q_end).max()) <= self.ex.blocked_tol:

@@ -12,7 +12,7 @@ from execution_scripted import BOX_HALF, BOX_TOP, PLACE_XY, executed, ik_path, p
 from scipy.spatial.transform import Rotation
 
 from jointpnp_cli.config.schema.root import Config
-from jointpnp_cli.execution.level import FLAT_SPREAD, backed_off, sensed_centre, tilt_axis
+from jointpnp_cli.execution.level import FLAT_SPREAD, LEVEL_MAX_DEG, backed_off, sensed_centre, tilt_axis
 from jointpnp_cli.robot.kinematics import ArmKinematics
 
 CENTRE = np.array([0.0, 0.0, 0.09])  # the object's centre as sensed, above its footprint's centre
@@ -96,3 +96,29 @@ def test_a_box_touching_down_on_an_edge_is_turned_flat_and_released_quietly(kin:
             assert (ex.release_peak_speed <= 0.05) == quiet, [(p.name, p.pick_peak_speed) for p in ex.phases]
             level = ex.phase("level")
             assert (level is not None and level.sim_s > 0.5) == quiet  # it turned (≈ 6° at 6°/s)
+
+
+@pytest.mark.sim
+def test_a_turn_that_does_not_bring_the_box_flat_is_turned_back(kin: ArmKinematics, cfg: Config) -> None:
+    """The box of the test above, its centre sensed 4 cm to the wrong side of the edge it lands on (a grasp that
+    turned in the hand): the turn lowers that side and lifts the box further onto its edge, runs to
+    ``LEVEL_MAX_DEG`` without the contacts spreading flat, and turns back to where it began, as slowly; the box is
+    then let go from its touchdown and still placed. With the centre sensed where it is, the palm stays turned."""
+    theta = np.radians(6.0)
+    place = palm_down(PLACE_XY, BOX_TOP + 0.004 + BOX_HALF[1] * np.sin(theta), theta)
+    motion = scripted_motion(kin, cfg, place, gap=0.0)
+    assert motion.palm_in_object is not None
+    palm = kin.fk(torch.as_tensor(motion.descend.q[-1], dtype=torch.float64)).numpy()
+    for shift, back in ((-0.04, True), (0.0, False)):
+        held = motion.palm_in_object.copy()
+        held[:3, 3] -= held[:3, :3] @ palm[:3, :3].T @ np.array([0.0, shift, 0.0])  # the sensed centre moved by shift
+        with executed(replace(motion, palm_in_object=held), cfg) as r:
+            ex = r.execution
+            touchdown, level = ex.phase("touchdown"), ex.phase("level")
+            assert touchdown is not None and level is not None and touchdown.palm and level.palm
+            turned = Rotation.from_quat(touchdown.palm.quat).inv() * Rotation.from_quat(level.palm.quat)
+            assert r.outcome.place_success, r.outcome
+            if back:  # 10° out at 6°/s, and back
+                assert level.sim_s >= 2 * LEVEL_MAX_DEG / 6.0 and np.degrees(turned.magnitude()) < 0.5
+            else:
+                assert level.sim_s < LEVEL_MAX_DEG / 6.0 and np.degrees(turned.magnitude()) > 4.0

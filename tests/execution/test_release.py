@@ -71,15 +71,15 @@ def test_a_tall_box_between_two_neighbours_is_released_without_disturbing_it(kin
 
 
 @pytest.mark.sim
-def test_the_squeeze_is_let_go_once_the_table_carries_the_box(kin: ArmKinematics, cfg: Config) -> None:
+def test_the_squeeze_is_let_go_quietly_after_the_level_turn(kin: ArmKinematics, cfg: Config) -> None:
     """The sugar box held with the palm on its top, set down, its squeeze let go over 0.3 s
-    (``execution.relax_ramp_s``), no level turn: the touchdown goes on until the table carries the box's weight
-    (``execution.touchdown_load`` 1) and the release is quiet. Let go at first contact (load 0, the default) the box
-    still hangs in the fingers when the squeeze goes, and it is not (measured: 0.087 m/s, in the retract); with the
-    level turn (``execution.level_rate_deg_s`` 6) it is quiet at load 0 too: the turn first goes on down to where
-    the table pushes back."""
+    (``execution.relax_ramp_s``). With the level turn (``execution.level_rate_deg_s`` 6, the default) the release
+    is quiet: the turn first goes on down to where the table pushes back, then turns the box flat. Without it, it
+    is not, whether let go at first contact (``execution.touchdown_load`` 0; measured every physics step: 0.106 m/s,
+    in the retract) or pressed on until the table carries its weight (load 1: it does, and the box still rocks as
+    the fingers ease off, 0.078 m/s; sampled at 20 Hz this read quiet)."""
     motion = scripted_motion(kin, cfg, palm_down(PLACE_XY, BOX_TOP + 0.004), gap=0.0)
-    for load, rate, quiet in ((1.0, 0.0, True), (0.0, 0.0, False), (0.0, 6.0, True)):
+    for load, rate, quiet in ((1.0, 0.0, False), (0.0, 0.0, False), (0.0, 6.0, True)):
         support: list[float] = []
 
         def hook(info: StepInfo, support: list[float] = support) -> None:
@@ -93,7 +93,7 @@ def test_the_squeeze_is_let_go_once_the_table_carries_the_box(kin: ArmKinematics
         with executed(motion, loaded, hook=hook) as r:
             weight = 9.81 * r.world.client.getDynamicsInfo(r.world.body_ids["pick"], -1)[0]
             assert r.outcome.place_success, r.outcome
-            assert support[0] >= 0.8 * weight or not quiet or rate > 0, (load, support, weight)  # as the relax begins
+            assert support[0] >= 0.8 * weight or load == 0, (load, support, weight)  # as the relax begins
             assert (r.execution.release_peak_speed <= 0.05) == quiet, [(p.name, p.pick_peak_speed) for p in
                                                                       r.execution.phases]  # fmt: skip
 

@@ -57,10 +57,10 @@ class ExecutionConfig:
     touchdown: float = 0.03  # m: after the descent, keep descending until the object touches its support, at most this
     touchdown_speed: float = 0.02  # m/s
     touchdown_load: float = 0.0  # × the object's weight its support carries before the squeeze is relaxed (0: touching)
-    level_rate_deg_s: float = 0.0  # °/s: at touchdown turn an object resting on an edge or a corner flat about it,
-    # still held (execution/level.py; 0: not). At 6 (520b38b, docs/benchmark/release/520b38b/, the default run's
-    # scenes and seeds): quiet releases joint 57 → 67/93 and 53 → 63/95, but placed 90 → 89 and 92 → 89 (0 gained)
-    # and lost to the release 5 → 8 of 200: a turn the wrong way for touchdowns tilted 10–20°; off until it is safe
+    level_rate_deg_s: float = 6.0  # °/s: at touchdown turn an object resting on an edge or a corner flat about it,
+    # still held (execution/level.py; 0: not). Without turning back a turn that does not bring it flat (520b38b,
+    # docs/benchmark/release/520b38b/): quiet releases joint 57 → 67/93 and 53 → 63/95, but placed 90 → 89 and
+    # 92 → 89 and lost to the release 5 → 8 of 200 (turns the wrong way for touchdowns tilted 13–26°)
     close_s: float = 1.2  # s to close the fingers
     relax_ramp_s: float = 0.0  # s over which the squeeze is let go (geometrically; 0: in one step) …
     relax_s: float = 0.3  # … then s with the fingers held lightly before opening
