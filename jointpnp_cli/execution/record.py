@@ -31,8 +31,8 @@ class PhaseRecord:
     commanded joints would put it, at the phase end; ``peak_speed``: the fastest object's linear speed (m/s),
     sampled every ``execution.check_every`` steps (> ``execution.explosion_speed``: a simulation artefact, not a
     real motion); ``pick_peak_speed``: the pick object's own, every physics step (a drop of a few millimetres
-    lasts a dozen steps: sampled at 20 Hz, `unreachable_target_011`'s 0.23 m/s read 0.02); ``palm``: the palm's world pose at the
-    phase end."""
+    lasts a dozen steps: sampled at 20 Hz, `unreachable_target_011`'s 0.23 m/s read 0.02); ``palm``: the palm's
+    world pose at the phase end."""
 
     name: str
     sim_s: float
