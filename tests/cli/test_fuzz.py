@@ -66,6 +66,7 @@ class Slot:
 
 
 DELETE = object()  # a required field removed
+OFF_TABLE = [5.0, 5.0]  # an object's xy far off its table
 
 
 def _slots() -> list[Slot]:
@@ -84,7 +85,7 @@ def _slots() -> list[Slot]:
                 Slot((*o, "model"), f"objects[{i}].model", st.one_of(non_string, unknown_model), True),
                 Slot((*o, "on"), f"objects[{i}].on", st.one_of(non_string, text.map(lambda t: "no_table_" + t)),
                      True),
-                Slot((*o, "xy"), f"objects[{i}].xy", st.one_of(bad_vec2, st.just([5.0, 5.0])), True),
+                Slot((*o, "xy"), f"objects[{i}].xy", st.one_of(bad_vec2, st.just(OFF_TABLE)), True),
                 Slot((*o, "yaw"), f"objects[{i}].yaw", non_number),
                 Slot((*o, "rpy"), f"objects[{i}].rpy", bad_vec3),  # (and next to yaw: both given)
                 Slot((*o, "settle"), f"objects[{i}].settle", not_bool),
@@ -109,8 +110,11 @@ def broken_fields(draw: st.DrawFn) -> tuple[dict[str, Any], list[str]]:
     """The quickstart with 1 to 4 distinct fields broken; the fields that must be named."""
     chosen = draw(st.lists(st.sampled_from(SLOTS), min_size=1, max_size=4, unique_by=lambda s: s.field))
     data = read_yaml(QUICKSTART.read_text())
+    named = [s.field for s in chosen]
     for slot in chosen:
         value = DELETE if slot.required and draw(st.integers(0, 4)) == 0 else draw(slot.breaks)
+        if value == OFF_TABLE and _table_broken(chosen, slot.path[1]):
+            named.remove(slot.field)  # off a table that is itself broken: it cannot be said to be off it
         node: Any = data
         for key in slot.path[:-1]:
             node = node[key]
@@ -118,7 +122,14 @@ def broken_fields(draw: st.DrawFn) -> tuple[dict[str, Any], list[str]]:
             del node[slot.path[-1]]
         else:
             node[slot.path[-1]] = value
-    return data, [s.field for s in chosen]
+    return data, named
+
+
+def _table_broken(chosen: list[Slot], obj: Any) -> bool:
+    """Object ``obj``'s table (or its ``on``) is among the ``chosen`` broken fields."""
+    table = next(i for i, t in enumerate(BASE["tables"]) if t["name"] == BASE["objects"][obj]["on"])
+    fields = {f"objects[{obj}].on", f"tables[{table}].name", f"tables[{table}].center", f"tables[{table}].size"}
+    return any(s.field in fields for s in chosen)
 
 
 # Whole-file breakage: (file text, fields of which one must be named).
