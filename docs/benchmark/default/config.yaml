@@ -348,6 +348,7 @@ motion:
   straight_step: 0.005
   place_touch: 0.005
   release_reach: 0.05
+  release_level: false
   seed: 0
 execution:
   joint_speed: 0.6
@@ -358,7 +359,10 @@ execution:
   velocity_gain: 1.0
   touchdown: 0.03
   touchdown_speed: 0.02
+  touchdown_load: 0.0
+  level_rate_deg_s: 6.0
   close_s: 1.2
+  relax_ramp_s: 0.0
   relax_s: 0.3
   open_s: 1.2
   settle_s: 1.0
@@ -379,6 +383,7 @@ pipeline:
   in_hand_check: true
   in_hand_tol_deg: 3.0
   in_hand_tol_m: 0.005
+  in_hand_tilt_tol_deg: 0.5
   in_hand_replace: true
   in_hand_checks: 2
   pictures: final
