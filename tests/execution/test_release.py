@@ -30,10 +30,13 @@ from scipy.spatial.transform import Rotation
 
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.execution.execute import StepInfo
+from jointpnp_cli.execution.runner import Runner
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.motion.trajectory import PickPlaceMotion, ReleaseMotion, Segment
 from jointpnp_cli.robot.kinematics import ArmKinematics
 from jointpnp_cli.scene.spec import ObjectSpec, load_scene
+from jointpnp_cli.sim.hand import HandController
+from jointpnp_cli.sim.world import World
 
 
 @pytest.mark.sim
@@ -145,3 +148,19 @@ def release_to(kin: ArmKinematics, start: np.ndarray, palm_from: np.ndarray, dy:
 def quickstart_place(kin: ArmKinematics, motion: PickPlaceMotion) -> np.ndarray:
     """The palm pose (4, 4) at the end of ``motion``'s descent."""
     return kin.fk(torch.as_tensor(motion.descend.end)).numpy()
+
+
+@pytest.mark.sim
+def test_an_object_rests_on_its_support_only_once_it_touches_it(cfg: Config) -> None:
+    """``Runner.supported`` (where the guarded descent and the touchdown stop): the quickstart's box resting on its
+    table is supported; 1 or 2 mm above it, where Bullet already reports contact points (within its contact margin,
+    at a positive distance), it is not — a touchdown that stopped there dropped the object when the squeeze went."""
+    with World.build(load_scene(QUICKSTART), cfg) as world:
+        assert world.robot_id is not None
+        hand = HandController(world.client, world.robot_id, world.cfg.sim.physics, robot=world.robot_spec)
+        run, c, body = Runner(world, hand, cfg.execution, "pick", None, 8), world.client, world.body_ids["pick"]
+        rest = world.object_pose("pick")
+        for lift, supported in ((0.0, True), (0.001, False), (0.002, False)):
+            c.resetBasePositionAndOrientation(body, (rest.position + [0.0, 0.0, lift]).tolist(), rest.quat.tolist())
+            c.performCollisionDetection()
+            assert c.getContactPoints(bodyA=body) and run.supported() == supported, lift
