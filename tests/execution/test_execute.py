@@ -97,7 +97,8 @@ def test_pick_and_place_of_a_box_succeeds(quickstart: PickPlaceMotion, cfg: Conf
         )
         transfer = ex.phase("transfer")
         assert transfer is not None and len(transfer.finger_contacts) >= 2  # held by friction at the pre-place
-        assert ex.phase("settle").finger_contacts == ()  # type: ignore[union-attr]  # released
+        settle = ex.phase("settle")
+        assert settle is not None and settle.finger_contacts == ()  # released
         assert ex.tracking_max < 0.02 and max(p.palm_error_m for p in ex.phases) < 0.002
         assert ex.sim_s == pytest.approx(sum(p.sim_s for p in ex.phases)) and ex.wall_s > 0
         assert all(held["transfer"]) and not any(held["to_pregrasp"]) and not any(held["settle"])
