@@ -14,6 +14,7 @@ from jointpnp_cli.config import PhysicsConfig
 from jointpnp_cli.config.schema.root import Config
 from jointpnp_cli.geometry import Pose
 from jointpnp_cli.robot.iiwa7_reflex import DISTAL_LINKS, PROXIMAL_LINKS
+from jointpnp_cli.robot.spec import load_robot
 from jointpnp_cli.scene.spec import ObjectSpec, SceneSpec, TableSpec, TargetSpec, TaskSpec
 from jointpnp_cli.sim.hand import FloatingHand, min_jerk, straight_line
 from jointpnp_cli.sim.world import World
@@ -160,5 +161,33 @@ def test_box_wider_than_the_span_is_not_held() -> None:
         hand.step(hand.seconds(1.0))
         hand.move_linear(Pose(palm.position + [0.0, 0.0, 0.15], palm.quat), 0.75)
         assert world.object_pose("object").position[2] - 0.105 < 0.05
+    finally:
+        world.close()
+
+
+@pytest.mark.parametrize(("stop_force", "held"), [(5.0, True), (0.0, False)])
+def test_a_distal_pressed_past_its_stop_is_held_there(stop_force: float, held: bool) -> None:
+    """The sugar box's top grasp presses the distals outward: with ``passive_stop_force`` 5 N·m they stay within
+    3.5° of their URDF limits [0, π/3] through the close and the lift; with Bullet's joint limit alone (0, the
+    default) they fold about 21° past 0 (measured) and stay there."""
+    world = one_object_world("ycb/sugar_box")
+    try:
+        spec = load_robot()
+        hand = FloatingHand(world.client, world.cfg.sim.physics,
+                            settings=replace(spec.hand.control, passive_stop_force=stop_force))  # fmt: skip
+        angles: list[np.ndarray] = []
+        pre_step = hand.controller.pre_step
+
+        def recorded() -> None:
+            pre_step()
+            angles.append(hand.controller.joint_positions()["distal"])
+
+        hand.controller.pre_step = recorded  # type: ignore[method-assign]
+        top = world.client.getAABB(world.body_ids["object"])[1][2]
+        assert grasp_and_lift(world, hand, top_palm(top)) > 0.12
+        distal = np.array(angles)
+        assert distal.shape[0] > 400
+        within = distal.min() > -0.06 and distal.max() < np.pi / 3 + 0.06
+        assert within == held, (distal.min(), distal.max())
     finally:
         world.close()
