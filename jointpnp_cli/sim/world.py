@@ -72,7 +72,9 @@ class World:
         c = self.client
         c.setGravity(0.0, 0.0, phys.gravity)
         c.setPhysicsEngineParameter(
-            fixedTimeStep=phys.time_step, numSolverIterations=phys.solver_iterations, enableConeFriction=1
+            fixedTimeStep=phys.time_step,
+            numSolverIterations=phys.solver_iterations,
+            enableConeFriction=int(phys.cone_friction),
         )
 
     def _add_floor(self) -> None:

@@ -49,6 +49,10 @@ class PhysicsConfig:
     hand_friction: float = 1.5
     spinning_friction: float = 0.03  # torsional friction (m) of the soft pads: 0.005 let fingertip top grasps of tall
     # 0.5 kg boxes swing 15–20° in the hand during a transfer (they then fell over when released)
+    # Bullet's friction cone, or (False) its pyramid approximation, which lets relaxed fingers give way: with grasp
+    # data and model in it, the first 40 scenes of the paper suites (joint) placed 34 and 26 against 37 and 38,
+    # quiet releases 9/37 and 17/32 (README, "Why the relaxed fingers do not let go")
+    cone_friction: bool = True
     contact_stiffness: float = 3.0e4
     contact_damping: float = 100.0
     table_friction: float = 0.5
@@ -103,7 +107,8 @@ class HandControlConfig:
 
     preshape_force: float = 5.0
     close_target: float = 2.0  # closing joints' target when closing (never reached on an object)
-    close_force: float = 2.0  # per closing joint: the limit is what squeezes the object
+    close_force: float = 2.0  # per closing joint: the limit is what squeezes the object (1.0, with grasp data and
+    # model in it: placed 30 and 30 of the paper suites' first 40 scenes, joint, against 37 and 38; README)
     close_velocity: float = 2.0
     open_target: float = 0.0  # the open hand (Reflex: fingers flat in the palm plane)
     open_force: float = 2.0
