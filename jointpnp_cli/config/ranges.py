@@ -192,7 +192,7 @@ RANGES: dict[str, Range] = {
     "robot.hand.control.open_velocity": _pos(), "robot.hand.control.relax_force": _nonneg(),
     "robot.hand.control.release_angle": _nonneg(), "robot.hand.control.release_velocity": _pos(),
     "robot.hand.control.passive_friction": _nonneg(), "robot.hand.control.passive_spring": _nonneg(),
-    "robot.hand.control.mount_force": _pos("N"),
+    "robot.hand.control.passive_stop_force": _nonneg(), "robot.hand.control.mount_force": _pos("N"),
 }  # fmt: skip
 
 _ANY = Range()

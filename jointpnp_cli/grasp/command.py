@@ -38,6 +38,7 @@ from jointpnp_cli.grasp.data import (
     run_unit,
     shard_path,
 )
+from jointpnp_cli.grasp.data_physics import check_physics
 from jointpnp_cli.grasp.model import GraspModel, checkpoint_path, save_checkpoint
 from jointpnp_cli.grasp.splits import SPLITS, object_splits
 from jointpnp_cli.grasp.train import History, ViewData, evaluate, fit_model
@@ -104,6 +105,7 @@ def git_commit() -> str:
 def load_splits(cfg: Config) -> dict[str, GraspDataset]:
     """Train / val / test datasets of ``grasp.data.out_dir``; an empty train or val split is an input error."""
     root = data_root(cfg)
+    check_physics(cfg, root)
     configured = {shard_path(root, unit) for unit in all_units(cfg, SPLITS)}
     sets = {s: load_dataset(root, s, only=configured) for s in SPLITS}
     for split in ("train", "val"):

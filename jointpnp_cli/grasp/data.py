@@ -22,7 +22,9 @@ same whatever the number of workers or the order of the run. Each unit writes on
 
 A unit that cannot be set up (no resting pose, sensing failed, an error) leaves ``shard_<…>.skip`` (JSON with
 the reason) instead, so a later run skips it too. A later run skips every unit with a shard or a skip file
-and only adds the missing ones (more poses or objects extend the dataset).
+and only adds the missing ones (more poses or objects extend the dataset). ``<out_dir>/physics.json`` records the
+settings the shards were simulated with (``sim.physics``, ``robot.hand.control``): a run with others stops with an
+input error instead of adding to them, and so does training on them (:mod:`~jointpnp_cli.grasp.data_physics`).
 """
 
 from __future__ import annotations
@@ -43,7 +45,9 @@ import numpy as np
 
 from jointpnp_cli.config.paths import REPO_ROOT
 from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.errors import InputError
 from jointpnp_cli.grasp.config_space import grasp_dim
+from jointpnp_cli.grasp.data_physics import check_physics
 from jointpnp_cli.grasp.sampler import gripper_of, sample_for_frame
 from jointpnp_cli.grasp.splits import SPLITS, grasp_object, object_slug, object_splits
 from jointpnp_cli.grasp.trial import GraspBench, build_bench, run_trial
@@ -260,6 +264,7 @@ def generate(
     trials, positives}}.
     """
     root = data_root(cfg)
+    check_physics(cfg, root, record=True)
     workers = cfg.grasp.data.workers if workers is None else workers
     units = [u for u in all_units(cfg, splits) if objects is None or u.name in objects]
     todo = [u for u in units if not is_done(root, u)]
@@ -355,7 +360,11 @@ def main(argv: Sequence[str] | None = None) -> None:
     from jointpnp_cli.config.compose import compose
 
     cfg = compose(list(sys.argv[1:] if argv is None else argv))
-    summary = generate(cfg, progress=True)
+    try:
+        summary = generate(cfg, progress=True)
+    except InputError as exc:
+        print(exc, file=sys.stderr)
+        raise SystemExit(2) from None
     print(json.dumps(summary, indent=1, default=str), flush=True)
 
 

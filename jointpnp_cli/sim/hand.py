@@ -10,8 +10,7 @@ measured friction-grasp setting V4 of ``reference/grasp-physics.md``:
 * distals: passive — the motor is turned off (VELOCITY_CONTROL with 0.003 N·m, acting as Coulomb friction)
   and a weak torsion spring −k·q (k = 0.05 N·m/rad) is applied by TORQUE_CONTROL before *every* step
   (PyBullet clears joint torques after each step, so :meth:`HandController.pre_step` must run each time);
-  with ``passive_stop_force`` a distal pushed past one of its URDF limits is held there by a position motor
-  (a mechanical stop) until it leaves it;
+  with ``passive_stop_force`` one past a URDF limit is held there (:mod:`~jointpnp_cli.sim.stops`);
 * lateral/spinning friction, contact stiffness and damping of every hand link from :class:`PhysicsConfig`.
 
 Queries: :meth:`HandController.state` (last command and joint angles, a :class:`HandState`),
@@ -39,8 +38,7 @@ from jointpnp_cli.config.schema.sim import HandControlConfig
 from jointpnp_cli.geometry import Pose, quat_from_euler, quat_to_matrix
 from jointpnp_cli.robot.spec import RobotSpec, link_frames, load_robot, root_inertial_origin
 from jointpnp_cli.scene.bullet import pybullet
-
-STOP_GAIN = 1.0  # position gain of a passive joint's stop motor (Bullet's default 0.1 left a distal 9–11° past it)
+from jointpnp_cli.sim.stops import PassiveStops
 
 StepHook = Callable[[], None]
 
@@ -94,18 +92,9 @@ class HandController:
         self.command = "open"  # the last finger command: open | closed
         self._joint_states = client.getJointStates  # bound once: BulletClient's attribute lookup is slow
         self._motor_array = client.setJointMotorControlArray
-        self._stops = self._passive_stops() if self.settings.passive_stop_force > 0 else []
-        self._at_stop: list[float | None] = [None] * len(self._stops)
+        force = self.settings.passive_stop_force
+        self._stops = PassiveStops(client, body, self.distal_joints, force) if force > 0 else None
         self.apply_contact_settings()
-
-    def _passive_stops(self) -> list[tuple[float, float]]:
-        """The passive joints' URDF limits (lower, upper), moved out of Bullet's way: :meth:`pre_step` holds them."""
-        stops = []
-        for j in self.distal_joints:
-            lower, upper = self.client.getJointInfo(self.body, j)[8:10]
-            stops.append((float(lower), float(upper)))
-            self.client.changeDynamics(self.body, j, jointLowerLimit=lower - np.pi, jointUpperLimit=upper + np.pi)
-        return stops
 
     def apply_contact_settings(self) -> None:
         """Friction (lateral, spinning), contact stiffness (N/m) and damping of every hand link."""
@@ -202,7 +191,8 @@ class HandController:
         """Turn the distal motors off (a tiny velocity-motor force that acts as joint friction)."""
         for j in self.distal_joints:
             self._passive(j)
-        self._at_stop = [None] * len(self._stops)
+        if self._stops is not None:
+            self._stops.reset()
 
     def _passive(self, joint: int) -> None:
         self.client.setJointMotorControl2(
@@ -215,17 +205,8 @@ class HandController:
         if not self.distal_joints:
             return
         angles = self._angles(self.distal_joints)
-        for i, (j, angle, (lower, upper)) in enumerate(zip(self.distal_joints, angles, self._stops, strict=False)):
-            stop = lower if angle < lower else upper if angle > upper else None
-            if stop == self._at_stop[i]:
-                continue
-            if stop is None:
-                self._passive(j)
-            else:
-                force = self.settings.passive_stop_force
-                self.client.setJointMotorControl2(self.body, j, pybullet.POSITION_CONTROL, targetPosition=stop,
-                                                  force=force, positionGain=STOP_GAIN)  # fmt: skip
-            self._at_stop[i] = stop
+        if self._stops is not None:
+            self._stops.hold(angles, self._passive)
         k = self.settings.passive_spring
         self._motor_array(self.body, self.distal_joints, pybullet.TORQUE_CONTROL, forces=[-k * a for a in angles])
 

@@ -12,9 +12,11 @@ from scipy.spatial.transform import Rotation
 
 from jointpnp_cli.config import GraspDataConfig
 from jointpnp_cli.config.schema.root import Config
+from jointpnp_cli.errors import InputError
 from jointpnp_cli.geometry import Pose, quat_to_matrix
 from jointpnp_cli.grasp.config_space import GraspConfig
 from jointpnp_cli.grasp.data import Unit, generate, load_dataset, shard_path, unit_rng
+from jointpnp_cli.grasp.data_physics import PHYSICS_FILE, check_physics
 from jointpnp_cli.grasp.sampler import SIDE_FACES, grasp_centre_offset, robot_faces, sample_grasps
 from jointpnp_cli.grasp.splits import SUITE_PICKS, TEST_BUILTINS, grasp_object, object_splits
 from jointpnp_cli.grasp.trial import GraspBench, build_bench, run_trial
@@ -168,6 +170,23 @@ def tiny(tmp_path: Path) -> Config:
     cfg = Config()
     data = replace(cfg.grasp.data, out_dir=str(tmp_path), poses=1, grasps_per_pose=4)
     return replace(cfg, grasp=replace(cfg.grasp, data=data))
+
+
+def test_grasp_data_of_other_physics_is_refused_not_resumed(tmp_path: Path) -> None:
+    """The data root records the physics its grasps were simulated with; the same settings pass, a changed hand
+    friction or squeeze is an input error naming the file and the settings (not a resume onto stale labels)."""
+    cfg = tiny(tmp_path)
+    check_physics(cfg, tmp_path)
+    assert not (tmp_path / PHYSICS_FILE).exists()  # only generation records it
+    check_physics(cfg, tmp_path, record=True)
+    assert (tmp_path / PHYSICS_FILE).is_file()
+    check_physics(cfg, tmp_path)
+    physics = replace(cfg.sim.physics, hand_friction=1.0)
+    with pytest.raises(InputError, match=r"physics\.json: sim\.physics\.hand_friction: expected .* \(got .*1\.5"):
+        check_physics(replace(cfg, sim=replace(cfg.sim, physics=physics)), tmp_path)
+    robot = replace(cfg.robot, hand=replace(cfg.robot.hand, control=replace(cfg.robot.hand.control, close_force=1.0)))
+    with pytest.raises(InputError, match=r"robot\.hand\.control\.close_force"):
+        generate(replace(cfg, robot=robot), splits=("train",), workers=1, progress=False, objects=[])
 
 
 @pytest.mark.sim
