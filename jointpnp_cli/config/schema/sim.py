@@ -121,7 +121,7 @@ class HandControlConfig:
     # > 0: each passive joint's URDF limits are mechanical stops held by a motor of this force (N·m), in place of
     # Bullet's joint limit, which stops a joint's motion into the limit but never pushes it back: the grasp forces
     # fold a 0.01 kg distal 20–40° past its stop, and in clutter_pack_061 the folded distal, turning back as the
-    # fingers open, pushes the object down with 25 N. Off: with 5 N·m the simulated grasps held 22 % instead of
+    # fingers open, pushes the object down with up to 40 N. Off: with 5 N·m the simulated grasps held 22 % instead of
     # 50 %, and the model retrained on them placed 29/40 and 26/40 of the paper suites' first scenes (joint)
     # against 37 and 38, quiet releases 9/32 and 12/28 (README, "Why the relaxed fingers do not let go")
     passive_stop_force: float = 0.0
